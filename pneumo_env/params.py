@@ -1,0 +1,454 @@
+"""Physical parameters of the actuator: frozen, validated dataclasses with SI units.
+
+The thesis publishes no numbers. Every default below carries its unit and its
+provenance; ``docs/parameters.md`` has the same table with the reasoning. An
+impossible value raises ``ValueError`` naming the field, the value and the
+allowed range. ``PlantParams.to_array()`` converts once into the flat float64
+vector the numba kernels read (positions named in :mod:`pneumo_env.physics.layout`).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from pneumo_env.physics import layout as L
+
+MU_0 = 4e-7 * math.pi  # H/m, vacuum permeability (thesis (2.12))
+OFF_PHASES = ("diode", "clamp", "zero")
+
+
+def check_range(
+    owner: str,
+    name: str,
+    value: float,
+    lo: float,
+    hi: float,
+    lo_open: bool = False,
+    hi_open: bool = False,
+) -> None:
+    """Raise ValueError unless lo <= value <= hi (open ends excluded); NaN always fails."""
+    ok = isinstance(value, (int, float, np.floating, np.integer)) and not isinstance(value, bool)
+    if ok:
+        v = float(value)
+        ok = math.isfinite(v) or (math.isinf(hi) and v == math.inf and not hi_open)
+        ok = ok and (v > lo if lo_open else v >= lo) and (v < hi if hi_open else v <= hi)
+    if not ok:
+        left = "(" if lo_open else "["
+        right = ")" if hi_open else "]"
+        raise ValueError(
+            f"{owner}.{name}={value!r} is outside the allowed range {left}{lo}, {hi}{right}"
+        )
+
+
+def _check_fields(obj: Any, limits: dict[str, tuple]) -> None:
+    owner = type(obj).__name__
+    for name, lim in limits.items():
+        check_range(owner, name, getattr(obj, name), *lim)
+
+
+@dataclass(frozen=True, slots=True)
+class ValveParams:
+    """One 2/2 on/off solenoid valve (thesis 2.3). Supply and exhaust each carry their own (5.6)."""
+
+    coil_resistance_ohm: float = 100.0
+    """R_0 [Ω] at ``reference_temperature_k``. Thesis 5.2 example; 7.8 W at 28 V."""
+    reference_temperature_k: float = 300.0
+    """T_0 [K] at which R_0 holds. Thesis 5.2 example."""
+    resistance_temp_coeff_per_k: float = 4.33e-3
+    """α [1/K] of (5.1). Implied by the thesis: 100 Ω at 300 K -> 143.3 Ω at 400 K."""
+    coil_temperature_k: float = 300.0
+    """T_c [K], coil temperature (5.1). Default = T_0 (cold coil, 27 °C)."""
+    inductance_h: float = 0.46
+    """L_0 [H] of (2.7), plunger seated. Fitted: τ = L_0/R_0 = 4.6 ms (parameters.md)."""
+    inductance_slope_h_per_m: float = 100.0
+    """α_L [H/m] of (2.7): +11 % inductance over the plunger stroke. Fitted (parameters.md)."""
+    turns: float = 4400.0
+    """N [-], coil turns in (2.13). Effective fitted value with A_p and x_0 (parameters.md)."""
+    pole_area_m2: float = 7.85e-5
+    """A_p [m²] of (2.13). Ø10 mm plunger (parameters.md)."""
+    air_gap_m: float = 2.6e-3
+    """x_0 [m] of (2.12): effective gap at x_p = 0 (gap + iron path + fringing). Fitted."""
+    stroke_m: float = 0.5e-3
+    """x_p,max [m]. d_o/4: the curtain area π·d_o·x equals the port area (parameters.md)."""
+    plunger_mass_kg: float = 5e-3
+    """m_p [kg] of (2.15). Steel armature ≈ Ø10×10 mm (parameters.md)."""
+    spring_rate_n_per_m: float = 500.0
+    """k_p [N/m] of (2.15). Assumed; the thresholds are insensitive to it (parameters.md)."""
+    spring_preload_n: float = 4.6
+    """F_pld [N] of (2.15). Above the 2.26 N pressure force at 7.2 bar ΔP: the valve stays shut."""
+    damping_n_s_per_m: float = 0.8
+    """b_p [N·s/m] of (2.15). Fitted (parameters.md)."""
+    orifice_diameter_m: float = 2.0e-3
+    """d_o [m] of (2.14), (2.16). Small 2/2 valve class (parameters.md)."""
+    discharge_coefficient: float = 0.8
+    """C_d [-] of (2.19). Sharp-edged poppet, literature 0.6-0.85."""
+    off_phase: str = "diode"
+    """Coil drive in the PWM off-phase (5.7): ``"diode"`` free-wheel diode, the coil sees
+    −``diode_drop_v`` until its current reaches zero (slow decay); ``"clamp"`` no diode, the
+    output stage clamps the coil at −``clamp_voltage_v`` until zero (fast decay, the thesis's
+    bench set-up); ``"zero"`` the literal 0 V of (2.28a)."""
+    diode_drop_v: float = 0.7
+    """Forward drop [V] of the free-wheel diode. Thesis 5.7."""
+    clamp_voltage_v: float = 30.0
+    """Coil voltage magnitude [V] while the output stage clamps it without a diode. Chosen: a
+    low-side driver with a ≈58 V drain clamp on a 28 V supply leaves ≈30 V across the coil
+    (automotive low-side drivers clamp at 45-65 V)."""
+    open_threshold_fraction: float = 0.05
+    """Lift [fraction of stroke] above which a seated plunger counts as one opening."""
+
+    def __post_init__(self) -> None:
+        inf = math.inf
+        _check_fields(
+            self,
+            {
+                "coil_resistance_ohm": (0.0, inf, True),
+                "reference_temperature_k": (0.0, inf, True),
+                "resistance_temp_coeff_per_k": (0.0, 0.1),
+                "coil_temperature_k": (0.0, 1000.0, True),
+                "inductance_h": (0.0, inf, True),
+                "inductance_slope_h_per_m": (0.0, inf),
+                "turns": (0.0, inf, True),
+                "pole_area_m2": (0.0, inf, True),
+                "air_gap_m": (0.0, inf, True),
+                "stroke_m": (0.0, inf, True),
+                "plunger_mass_kg": (0.0, inf, True),
+                "spring_rate_n_per_m": (0.0, inf),
+                "spring_preload_n": (0.0, inf),
+                "damping_n_s_per_m": (0.0, inf),
+                "orifice_diameter_m": (0.0, inf, True),
+                "discharge_coefficient": (0.0, 1.0, True),
+                "diode_drop_v": (0.0, 100.0),
+                "clamp_voltage_v": (0.0, 1000.0, True),
+                "open_threshold_fraction": (0.0, 1.0, True, True),
+            },
+        )
+        if self.air_gap_m <= self.stroke_m:
+            raise ValueError(
+                f"ValveParams.air_gap_m={self.air_gap_m!r} must exceed stroke_m={self.stroke_m!r} "
+                "(x_0 > x_p,max, else the force (2.13) is singular inside the stroke)"
+            )
+        if self.off_phase not in OFF_PHASES:
+            raise ValueError(
+                f"ValveParams.off_phase={self.off_phase!r} must be one of {OFF_PHASES}"
+            )
+        if self.coil_resistance_at_temperature_ohm <= 0.0:
+            raise ValueError(
+                f"ValveParams.coil_temperature_k={self.coil_temperature_k!r} gives a non-positive "
+                f"resistance by (5.1); allowed range ({self.min_coil_temperature_k:.1f}, 1000]"
+            )
+
+    @property
+    def min_coil_temperature_k(self) -> float:
+        return self.reference_temperature_k - 1.0 / max(self.resistance_temp_coeff_per_k, 1e-300)
+
+    @property
+    def coil_resistance_at_temperature_ohm(self) -> float:
+        """R_c = R_0·(1 + α·(T_c − T_0)), (5.1) [Ω]."""
+        return self.coil_resistance_ohm * (
+            1.0
+            + self.resistance_temp_coeff_per_k
+            * (self.coil_temperature_k - self.reference_temperature_k)
+        )
+
+    @property
+    def magnetic_constant(self) -> float:
+        """μ0·A_p·N²/2 of (2.13) [N·m²/A²]."""
+        return MU_0 * self.pole_area_m2 * self.turns**2 / 2.0
+
+    @property
+    def orifice_area_m2(self) -> float:
+        """π(d_o/2)² of (2.14) [m²]."""
+        return math.pi * (self.orifice_diameter_m / 2.0) ** 2
+
+    def off_voltage_v(self) -> float:
+        """Coil voltage in the off-phase while current flows [V]."""
+        return {"diode": -self.diode_drop_v, "clamp": -self.clamp_voltage_v, "zero": 0.0}[
+            self.off_phase
+        ]
+
+
+@dataclass(frozen=True, slots=True)
+class CylinderParams:
+    """Spring-return single-acting cylinder (thesis 2.4)."""
+
+    piston_area_m2: float = 1.963e-3
+    """A_cyl [m²] of (2.23). Ø50 mm bore, typical truck EGR/exhaust-brake cylinder."""
+    stroke_m: float = 30e-3
+    """x_cyl,max [m]. Typical EGR butterfly actuator stroke."""
+    piston_mass_kg: float = 0.25
+    """m_piston [kg] of (2.23): piston + rod + linkage + 1/3 spring (parameters.md)."""
+    spring_rate_n_per_m: float = 27e3
+    """k_cyl [N/m] of (2.23). Tuned to the 'five openings' fact of thesis 5.4 (parameters.md)."""
+    spring_preload_n: float = 194.0
+    """F_cylpld [N] of (2.23). Fitted to thesis 5.5: P(x = 0) = P_atm + F/A = 2.0 bar."""
+    static_friction_n: float = 40.0
+    """F_s [N] of (2.24). Estimate for seals + shaft: ±0.20 bar hysteresis (parameters.md)."""
+    coulomb_friction_n: float = 30.0
+    """Coulomb part of F(v) [N] in (2.24). Estimate (parameters.md)."""
+    viscous_friction_n_s_per_m: float = 150.0
+    """Viscous part of F(v) [N·s/m] in (2.24). Damping ratio ≈ 0.7 (parameters.md)."""
+    karnopp_band_m_s: float = 1e-4
+    """Δv [m/s] of (2.24). Modelling choice (thesis: Karnopp [5])."""
+    dead_volume_m3: float = 15e-6
+    """V_d [m³] of (2.27): hose + end clearance; 10-25 cm³ changes little (parameters.md)."""
+    heat_conductance_w_per_k: float = 0.15
+    """h·A [W/K] gas-to-wall, thermal model of 5.3 only. Chosen: gas thermal time constant
+    m·c_v/(h·A) ≈ 1 s at mid stroke, the slow pressure recovery of Figure 5.5."""
+
+    def __post_init__(self) -> None:
+        inf = math.inf
+        _check_fields(
+            self,
+            {
+                "piston_area_m2": (0.0, inf, True),
+                "stroke_m": (0.0, inf, True),
+                "piston_mass_kg": (0.0, inf, True),
+                "spring_rate_n_per_m": (0.0, inf),
+                "spring_preload_n": (0.0, inf),
+                "static_friction_n": (0.0, inf),
+                "coulomb_friction_n": (0.0, inf),
+                "viscous_friction_n_s_per_m": (0.0, inf),
+                "karnopp_band_m_s": (0.0, inf, True),
+                "dead_volume_m3": (0.0, inf, True),
+                "heat_conductance_w_per_k": (0.0, inf),
+            },
+        )
+        if self.coulomb_friction_n > self.static_friction_n:
+            raise ValueError(
+                f"CylinderParams.coulomb_friction_n={self.coulomb_friction_n!r} must not exceed "
+                f"static_friction_n={self.static_friction_n!r} (allowed range [0, F_s])"
+            )
+
+
+@dataclass(frozen=True, slots=True)
+class SolverParams:
+    """Substep lengths of the hybrid RK4 integrator (see ``physics/integrator.py``)."""
+
+    fine_step_s: float = 200e-6
+    """Substep [s] while a plunger is in flight."""
+    piston_step_s: float = 200e-6
+    """Substep [s] while the piston slides and both plungers rest on a stop."""
+    coarse_step_s: float = 1e-3
+    """Substep [s] while only the coil currents and the pressure move."""
+
+    def __post_init__(self) -> None:
+        _check_fields(
+            self,
+            {
+                "fine_step_s": (1e-8, 2e-3),
+                "piston_step_s": (1e-8, 2e-3),
+                "coarse_step_s": (1e-8, 5e-3),
+            },
+        )
+        if self.fine_step_s > self.coarse_step_s or self.piston_step_s > self.coarse_step_s:
+            raise ValueError(
+                f"SolverParams.coarse_step_s={self.coarse_step_s!r} must be at least fine_step_s="
+                f"{self.fine_step_s!r} and piston_step_s={self.piston_step_s!r}"
+            )
+
+
+@dataclass(frozen=True, slots=True)
+class PlantParams:
+    """Everything the plant needs: both valves, the cylinder, the supply and the PWM."""
+
+    supply: ValveParams = field(default_factory=ValveParams)
+    exhaust: ValveParams = field(default_factory=ValveParams)
+    cylinder: CylinderParams = field(default_factory=CylinderParams)
+    supply_pressure_pa: float = 8.2e5
+    """P_sup [Pa], absolute. Thesis 2.1: 8.2 bar (taken as absolute)."""
+    atmospheric_pressure_pa: float = 1.013e5
+    """P_atm [Pa]. Standard atmosphere."""
+    air_temperature_k: float = 293.15
+    """T_air [K] of (2.19), (2.27): supply air and, in the thermal model, wall temperature."""
+    gas_constant_j_per_kg_k: float = 287.0
+    """R [J/(kg·K)], specific gas constant of dry air."""
+    heat_capacity_ratio: float = 1.4
+    """γ = c_p/c_v [-] of air; gives P_cr = 0.528 (2.18)."""
+    pwm_voltage_v: float = 28.0
+    """PWM high level [V] (2.28a), (6.2): 28 V."""
+    pwm_frequency_hz: float = 50.0
+    """PWM frequency [Hz]; one env step is one period. Thesis 2.2: 50 Hz."""
+    psi_linear_above: float = 0.99
+    """Pressure ratio above which Ψ is linearised (2.22), Figure 2.11."""
+    thermal_model: bool = False
+    """Gas-temperature state with wall heat exchange (5.3). Default isothermal, as (2.25)."""
+    solver: SolverParams = field(default_factory=SolverParams)
+
+    def __post_init__(self) -> None:
+        for name, cls in (
+            ("supply", ValveParams),
+            ("exhaust", ValveParams),
+            ("cylinder", CylinderParams),
+            ("solver", SolverParams),
+        ):
+            if not isinstance(getattr(self, name), cls):
+                raise ValueError(
+                    f"PlantParams.{name} must be a {cls.__name__}, got {getattr(self, name)!r}"
+                )
+        _check_fields(
+            self,
+            {
+                "atmospheric_pressure_pa": (0.0, 1e7, True),
+                "air_temperature_k": (0.0, 2000.0, True),
+                "gas_constant_j_per_kg_k": (0.0, 1e5, True),
+                "heat_capacity_ratio": (1.0, 2.0, True),
+                "pwm_voltage_v": (0.0, 1000.0, True),
+                "pwm_frequency_hz": (0.1, 1000.0),
+                "psi_linear_above": (0.9, 1.0, False, True),
+            },
+        )
+        check_range(
+            "PlantParams",
+            "supply_pressure_pa",
+            self.supply_pressure_pa,
+            self.atmospheric_pressure_pa,
+            1e7,
+            True,
+        )
+        if not isinstance(self.thermal_model, bool):
+            raise ValueError(f"PlantParams.thermal_model={self.thermal_model!r} must be a bool")
+        dp_max = self.supply_pressure_pa - self.atmospheric_pressure_pa
+        for name in ("supply", "exhaust"):
+            v = getattr(self, name)
+            if v.spring_preload_n <= v.orifice_area_m2 * dp_max:
+                raise ValueError(
+                    f"PlantParams.{name}.spring_preload_n={v.spring_preload_n!r} N must exceed the "
+                    f"pressure force {v.orifice_area_m2 * dp_max:.3f} N at full supply pressure "
+                    "(2.14): the normally closed valve would open unpowered"
+                )
+
+    # ----------------------------------------------------------------- derived
+    @property
+    def period_s(self) -> float:
+        return 1.0 / self.pwm_frequency_hz
+
+    @property
+    def rest_pressure_pa(self) -> float:
+        """Pressure that just balances spring preload at x = 0 (thesis 5.5: ≈ 2 bar)."""
+        c = self.cylinder
+        return self.atmospheric_pressure_pa + c.spring_preload_n / c.piston_area_m2
+
+    def replace(self, **changes: Any) -> PlantParams:
+        """A copy with fields changed (validated again)."""
+        return dataclasses.replace(self, **changes)
+
+    def to_array(self) -> np.ndarray:
+        """The flat float64 parameter vector of :mod:`pneumo_env.physics.layout`."""
+        p = np.zeros(L.N_PARAMS)
+        for base, v in zip(L.VALVE_BLOCK, (self.supply, self.exhaust), strict=True):
+            p[base + L.VP_R_COIL] = v.coil_resistance_at_temperature_ohm
+            p[base + L.VP_L0] = v.inductance_h
+            p[base + L.VP_ALPHA_L] = v.inductance_slope_h_per_m
+            p[base + L.VP_K_MAG] = v.magnetic_constant
+            p[base + L.VP_X0] = v.air_gap_m
+            p[base + L.VP_X_MAX] = v.stroke_m
+            p[base + L.VP_MASS] = v.plunger_mass_kg
+            p[base + L.VP_K_SPRING] = v.spring_rate_n_per_m
+            p[base + L.VP_F_PRELOAD] = v.spring_preload_n
+            p[base + L.VP_DAMPING] = v.damping_n_s_per_m
+            p[base + L.VP_A_ORIFICE] = v.orifice_area_m2
+            p[base + L.VP_CIRCUMFERENCE] = math.pi * v.orifice_diameter_m
+            p[base + L.VP_CD] = v.discharge_coefficient
+            p[base + L.VP_V_ON] = self.pwm_voltage_v
+            p[base + L.VP_V_OFF] = v.off_voltage_v()
+            p[base + L.VP_OFF_BLOCKS] = 0.0 if v.off_phase == "zero" else 1.0
+            p[base + L.VP_OPEN_THRESHOLD] = v.open_threshold_fraction * v.stroke_m
+        g = self.heat_capacity_ratio
+        c = self.cylinder
+        p[L.PC_P_SUP] = self.supply_pressure_pa
+        p[L.PC_P_ATM] = self.atmospheric_pressure_pa
+        p[L.PC_T_AIR] = self.air_temperature_k
+        p[L.PC_R_GAS] = self.gas_constant_j_per_kg_k
+        p[L.PC_GAMMA] = g
+        p[L.PC_PSI_LIN] = self.psi_linear_above
+        p[L.PC_PR_CRIT] = (2.0 / (g + 1.0)) ** (g / (g - 1.0))  # (2.18)
+        p[L.PC_PSI_CHOKED] = math.sqrt(g * (2.0 / (g + 1.0)) ** ((g + 1.0) / (g - 1.0)))  # (2.20)
+        p[L.PC_EXP_A] = 2.0 / g
+        p[L.PC_EXP_B] = (g + 1.0) / g
+        p[L.PC_PSI_COEF] = 2.0 * g / (g - 1.0)
+        pr = self.psi_linear_above
+        p[L.PC_PSI_AT_LIN] = math.sqrt(
+            2.0 * g / (g - 1.0) * (pr ** (2.0 / g) - pr ** ((g + 1.0) / g))
+        )
+        p[L.PC_A_CYL] = c.piston_area_m2
+        p[L.PC_X_CYL_MAX] = c.stroke_m
+        p[L.PC_M_PISTON] = c.piston_mass_kg
+        p[L.PC_K_CYL] = c.spring_rate_n_per_m
+        p[L.PC_F_CYL_PRELOAD] = c.spring_preload_n
+        p[L.PC_F_STATIC] = c.static_friction_n
+        p[L.PC_F_COULOMB] = c.coulomb_friction_n
+        p[L.PC_B_VISCOUS] = c.viscous_friction_n_s_per_m
+        p[L.PC_DV_KARNOPP] = c.karnopp_band_m_s
+        p[L.PC_V_DEAD] = c.dead_volume_m3
+        p[L.PC_THERMAL] = 1.0 if self.thermal_model else 0.0
+        p[L.PC_HEAT_CONDUCTANCE] = c.heat_conductance_w_per_k
+        p[L.PC_CV] = self.gas_constant_j_per_kg_k / (g - 1.0)
+        p[L.PC_PERIOD] = self.period_s
+        p[L.PC_H_FINE] = self.solver.fine_step_s
+        p[L.PC_H_COARSE] = self.solver.coarse_step_s
+        p[L.PC_H_PISTON] = self.solver.piston_step_s
+        return p
+
+    # ------------------------------------------------------------ dict / YAML
+    def to_dict(self) -> dict[str, Any]:
+        return dataclasses.asdict(self)
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any], base: PlantParams | None = None) -> PlantParams:
+        """Build from a (possibly partial) nested dict; unknown keys are errors."""
+        base = base or cls()
+        if not isinstance(data, dict):
+            raise ValueError(f"PlantParams data must be a mapping, got {type(data).__name__}")
+        changes: dict[str, Any] = {}
+        nested = {
+            "supply": ValveParams,
+            "exhaust": ValveParams,
+            "cylinder": CylinderParams,
+            "solver": SolverParams,
+        }
+        valid = {f.name for f in dataclasses.fields(cls)}
+        for key, value in data.items():
+            if key not in valid:
+                raise ValueError(f"PlantParams has no field {key!r}; valid fields: {sorted(valid)}")
+            if key in nested:
+                sub = getattr(base, key)
+                sub_valid = {f.name for f in dataclasses.fields(nested[key])}
+                if not isinstance(value, dict):
+                    raise ValueError(f"PlantParams.{key} must be a mapping, got {value!r}")
+                unknown = set(value) - sub_valid
+                if unknown:
+                    raise ValueError(
+                        f"{nested[key].__name__} ({key}) has no field {sorted(unknown)[0]!r}; "
+                        f"valid fields: {sorted(sub_valid)}"
+                    )
+                changes[key] = dataclasses.replace(sub, **value)
+            else:
+                changes[key] = value
+        return dataclasses.replace(base, **changes)
+
+    @classmethod
+    def from_yaml(cls, path: str | Path) -> PlantParams:
+        import yaml
+
+        with open(path) as fh:
+            data = yaml.safe_load(fh) or {}
+        if "plant" in data and isinstance(data["plant"], dict):
+            data = data["plant"]
+        return cls.from_dict(data)
+
+    def to_yaml(self, path: str | Path) -> None:
+        import yaml
+
+        with open(path, "w") as fh:
+            yaml.safe_dump({"plant": self.to_dict()}, fh, sort_keys=False)
+
+
+def nominal() -> PlantParams:
+    """The nominal plant (all defaults)."""
+    return PlantParams()
