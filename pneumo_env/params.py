@@ -88,17 +88,17 @@ class ValveParams:
     """d_o [m] of (2.14), (2.16). Small 2/2 valve class (parameters.md)."""
     discharge_coefficient: float = 0.8
     """C_d [-] of (2.19). Sharp-edged poppet, literature 0.6-0.85."""
-    off_phase: str = "diode"
+    off_phase: str = "clamp"
     """Coil drive in the PWM off-phase (5.7): ``"diode"`` free-wheel diode, the coil sees
     −``diode_drop_v`` until its current reaches zero (slow decay); ``"clamp"`` no diode, the
     output stage clamps the coil at −``clamp_voltage_v`` until zero (fast decay, the thesis's
-    bench set-up); ``"zero"`` the literal 0 V of (2.28a)."""
+    bench set-up, the nominal); ``"zero"`` the literal 0 V of (2.28a)."""
     diode_drop_v: float = 0.7
     """Forward drop [V] of the free-wheel diode. Thesis 5.7."""
-    clamp_voltage_v: float = 30.0
-    """Coil voltage magnitude [V] while the output stage clamps it without a diode. Chosen: a
-    low-side driver with a ≈58 V drain clamp on a 28 V supply leaves ≈30 V across the coil
-    (automotive low-side drivers clamp at 45-65 V)."""
+    clamp_voltage_v: float = 10.0
+    """Coil voltage magnitude [V] while the output stage clamps it without a diode. Fitted to
+    thesis 5.1 (measured with the diode removed): the valve no longer re-closes above 81-86 %
+    duty at 50 Hz. Equivalent to a ≈38 V drain clamp on the 28 V supply."""
     open_threshold_fraction: float = 0.05
     """Lift [fraction of stroke] above which a seated plunger counts as one opening."""
 

@@ -27,30 +27,30 @@ def piston_held(p, x, f_ext):
 
 
 @njit(cache=True, error_model="numpy")
-def friction_force(p, v, direction):
+def friction_force(p, v, direction, in_band):
     """F_friction of (2.24) for a sliding piston [N].
 
-    ``direction`` (±1) is the sign of motion, frozen for a substep: the sign of v,
-    or of F_e for a piston breaking away from rest. Inside the Karnopp band
-    |v| < Δv the friction is F_s·sgn(F_e) (= F_s·direction for a piston breaking
-    away); outside it F(v) = F_c·sgn(v) + b·v (Coulomb plus viscous). Freezing
-    the Coulomb sign keeps the right-hand side smooth inside a substep, so a
-    velocity reversal is a located event instead of a jump inside an RK4 step.
+    ``direction`` (±1) is the sign of motion and ``in_band`` whether |v| < Δv,
+    both frozen for a substep: inside the Karnopp band the friction is
+    F_s·sgn(F_e) (= F_s·direction for a piston breaking away); outside it
+    F(v) = F_c·sgn(v) + b·v (Coulomb plus viscous). Freezing both keeps the
+    right-hand side smooth inside a substep, so a velocity reversal or the exit
+    from the band is a located event instead of a jump inside an RK4 step.
     The thesis's third branch (|F_e| < F_s inside the band, friction = F_e) is
     the held mode of :func:`piston_held`: an exact stick with v = 0.
     """
-    if abs(v) < p[L.PC_DV_KARNOPP]:
+    if in_band:
         return p[L.PC_F_STATIC] * direction
     return p[L.PC_F_COULOMB] * direction + p[L.PC_B_VISCOUS] * v
 
 
 @njit(cache=True, error_model="numpy")
-def piston_acceleration(p, x, v, pressure, held, direction):
+def piston_acceleration(p, x, v, pressure, held, direction, in_band):
     """ẍ_cyl of (2.23) = (2.31h); zero while static friction or a stop holds the piston."""
     if held:
         return 0.0
     f_ext = external_force(p, x, pressure)
-    return (f_ext - friction_force(p, v, direction)) / p[L.PC_M_PISTON]
+    return (f_ext - friction_force(p, v, direction, in_band)) / p[L.PC_M_PISTON]  # (2.23)
 
 
 @njit(cache=True, error_model="numpy")

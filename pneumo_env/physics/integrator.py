@@ -10,7 +10,8 @@ How a period is integrated
 * Mode changes are *events* located inside the substep by regula falsi (Illinois)
   on a guard function: plunger lift-off and release (net force through zero),
   plunger impact on a stop, piston break-away (|F_e| through F_s), piston stop
-  or reversal (velocity through zero), piston impact on a stop, and the coil
+  or reversal (velocity through zero), the piston leaving the Karnopp band
+  |v| < Δv (where friction steps from F_s to F(v)), piston impact on a stop, and the coil
   current reaching zero behind a diode or clamp. The step is cut at the event.
 * Impacts are plastic: the plunger or piston stops on the stop (no bounce).
 * Exact quiet path: while both plungers are seated and the piston is held
@@ -36,6 +37,7 @@ from pneumo_env.physics import layout as L
 from pneumo_env.physics.cylinder import external_force
 from pneumo_env.physics.rhs import (
     FLYING,
+    M_BAND,
     M_BLOCK_EXH,
     M_BLOCK_SUP,
     M_EXH,
@@ -50,7 +52,7 @@ from pneumo_env.physics.rhs import (
 )
 from pneumo_env.physics.valve import plunger_net_force
 
-N_GUARDS = 9
+N_GUARDS = 10
 INACTIVE = 1e300
 N_TRACE_COLS = 1 + L.N_STATE + 2  # t, state, coil voltages
 EVENT_TIME_TOL = 1e-6  # s, bracket width at which event location stops
@@ -112,10 +114,14 @@ def guards(y, p, on_sup, on_exh, modes, g):
             g[4] = f_s - abs(f_ext)
         g[5] = INACTIVE
         g[6] = INACTIVE
+        g[9] = INACTIVE
     else:
         g[4] = x
         g[5] = p[L.PC_X_CYL_MAX] - x
         g[6] = y[L.V_CYL] * modes[M_PISTON_DIR]
+        # Leaving the Karnopp band (friction steps from F_s to F_c + b·Δv), located too.
+        band = p[L.PC_DV_KARNOPP]
+        g[9] = band - abs(y[L.V_CYL]) if modes[M_BAND] == 1 else INACTIVE
     g[7] = (
         y[L.I_SUP]
         if (not on_sup and p[L.VP_OFF_BLOCKS] > 0.5 and modes[M_BLOCK_SUP] == 0)

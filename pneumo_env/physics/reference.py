@@ -48,3 +48,86 @@ def reference_period(y, p, duty_sup, duty_exh, h, counts):
             project(y, p, modes, counts)
             steps += 1
     return steps
+
+
+def random_duty_sequence(rng: np.random.Generator, n: int) -> np.ndarray:
+    """(n, 2) duties that sweep the whole pressure range: signed holds of 1-7 periods,
+    20 % idle holds and 15 % holds with both valves driven at once."""
+    duties = np.zeros((n, 2))
+    k = 0
+    while k < n:
+        m = int(rng.integers(1, 8))
+        u = rng.uniform(-1.0, 1.0)
+        r = rng.random()
+        if r < 0.2:
+            pass
+        elif r < 0.35:
+            duties[k : k + m] = rng.uniform(0.0, 1.0, 2)
+        elif u >= 0.0:
+            duties[k : k + m, 0] = u
+        else:
+            duties[k : k + m, 1] = -u
+        k += m
+    return duties
+
+
+def state_ranges(params, reference_states: np.ndarray) -> np.ndarray:
+    """The range each state's error is normalised by: its physical span (currents U/R,
+    lifts x_p,max, piston stroke, P_sup − P_atm) or, for velocities and gas temperature,
+    the span the reference trajectory covered."""
+    spans = np.ptp(reference_states, axis=0)
+    rng = np.maximum(spans, 1e-12)
+    rng[L.I_SUP] = params.pwm_voltage_v / params.supply.coil_resistance_at_temperature_ohm
+    rng[L.I_EXH] = params.pwm_voltage_v / params.exhaust.coil_resistance_at_temperature_ohm
+    rng[L.X_SUP] = params.supply.stroke_m
+    rng[L.X_EXH] = params.exhaust.stroke_m
+    rng[L.X_CYL] = params.cylinder.stroke_m
+    rng[L.P_CYL] = params.supply_pressure_pa - params.atmospheric_pressure_pa
+    rng[L.T_GAS] = max(spans[L.T_GAS], 1.0)
+    rng[L.ARMED_SUP] = rng[L.ARMED_EXH] = 1.0
+    return rng
+
+
+def compare_to_reference(params, duties: np.ndarray, h_ref: float = 1e-6) -> dict:
+    """Run the fast integrator and the reference side by side from rest over ``duties``.
+
+    Returns the per-state maximum error at the period ends normalised by
+    :func:`state_ranges`, the opening counts of both, and the wall time of each.
+    """
+    import time
+
+    from pneumo_env.physics.integrator import N_TRACE_COLS, step_period
+    from pneumo_env.plant import rest_state
+
+    p = params.to_array()
+    y = rest_state(params)
+    yr = y.copy()
+    trace = np.empty((0, N_TRACE_COLS))
+    ntrace = np.zeros(1, dtype=np.int64)
+    c_fast = np.zeros(2, dtype=np.int64)
+    c_ref = np.zeros(2, dtype=np.int64)
+    fast, ref = [y.copy()], [yr.copy()]
+    t_fast = t_ref = 0.0
+    for ds, de in np.asarray(duties, dtype=float):
+        t0 = time.perf_counter()
+        status = step_period(y, p, ds, de, c_fast, trace, ntrace)
+        t1 = time.perf_counter()
+        reference_period(yr, p, ds, de, h_ref, c_ref)
+        t2 = time.perf_counter()
+        if status < 0:
+            raise RuntimeError(f"fast integrator failed with status {-status}")
+        t_fast += t1 - t0
+        t_ref += t2 - t1
+        fast.append(y.copy())
+        ref.append(yr.copy())
+    fast_arr, ref_arr = np.array(fast), np.array(ref)
+    err = np.abs(fast_arr - ref_arr).max(axis=0) / state_ranges(params, ref_arr)
+    return {
+        "error": err,
+        "openings_fast": c_fast,
+        "openings_ref": c_ref,
+        "seconds_fast": t_fast,
+        "seconds_ref": t_ref,
+        "states_fast": fast_arr,
+        "states_ref": ref_arr,
+    }

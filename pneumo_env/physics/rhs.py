@@ -32,7 +32,8 @@ M_PISTON_HELD = 2
 M_BLOCK_SUP = 3
 M_BLOCK_EXH = 4
 M_PISTON_DIR = 5  # ±1, sign of piston motion frozen for a substep
-N_MODES = 6
+M_BAND = 6  # 1 while a sliding piston is inside the Karnopp band |v| < Δv
+N_MODES = 7
 
 
 @njit(cache=True, error_model="numpy")
@@ -82,6 +83,7 @@ def determine_modes(y, p, on_sup, on_exh, modes):
         held = piston_held(p, y[L.X_CYL], external_force(p, y[L.X_CYL], y[L.P_CYL]))
     modes[M_PISTON_HELD] = 1 if held else 0
     modes[M_PISTON_DIR] = piston_direction(y, p)
+    modes[M_BAND] = 1 if (not held and abs(y[L.V_CYL]) < p[L.PC_DV_KARNOPP]) else 0
     modes[M_BLOCK_SUP] = 1 if (not on_sup and p[L.VP_OFF_BLOCKS] > 0.5 and y[L.I_SUP] <= 0.0) else 0
     blocks_exh = p[L.NV + L.VP_OFF_BLOCKS] > 0.5
     modes[M_BLOCK_EXH] = 1 if (not on_exh and blocks_exh and y[L.I_EXH] <= 0.0) else 0
@@ -115,7 +117,7 @@ def rhs(y, p, volt_sup, volt_exh, modes, dy):
     pc = y[L.P_CYL]
     held = modes[M_PISTON_HELD] == 1
     dy[L.X_CYL] = 0.0 if held else v  # (2.31g)
-    dy[L.V_CYL] = piston_acceleration(p, x, v, pc, held, modes[M_PISTON_DIR])  # (2.31h)
+    dy[L.V_CYL] = piston_acceleration(p, x, v, pc, held, modes[M_PISTON_DIR], modes[M_BAND] == 1)
     t_gas = y[L.T_GAS]
     t_air = p[L.PC_T_AIR]
     # (2.28f), (2.29f): supply flow into, exhaust flow out of the cylinder.

@@ -1,0 +1,162 @@
+"""Measurements on the plant that reproduce the thesis's chapter-5 experiments.
+
+Each function runs the plant the way the thesis ran its bench or its model and
+returns the measured figure; the tests assert them against the thesis and the
+demo prints them.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from pneumo_env.params import PlantParams
+from pneumo_env.physics import layout as L
+from pneumo_env.plant import Plant, rest_state
+
+VALVES = ("supply", "exhaust")
+
+
+def _valve_index(valve: str) -> int:
+    if valve not in VALVES:
+        raise ValueError(f"valve={valve!r} must be one of {VALVES}")
+    return VALVES.index(valve)
+
+
+def _fixed_pressure_plant(params: PlantParams, pressure_pa: float) -> Plant:
+    """A plant whose cylinder pressure cannot change: an effectively infinite volume.
+
+    The piston is held at x = 0 by a huge static friction; the valves see the
+    given pressure on the cylinder port, as on a bench with a large reservoir.
+    """
+    cyl = dataclasses.replace(
+        params.cylinder,
+        dead_volume_m3=1e6,
+        spring_preload_n=0.0,
+        static_friction_n=1e9,
+        coulomb_friction_n=0.0,
+    )
+    plant = Plant(params.replace(cylinder=cyl, thermal_model=False))
+    plant.reset(rest_state(plant.params, 0.0, pressure_pa))
+    return plant
+
+
+def openings_per_period(
+    params: PlantParams, valve: str, duty: float, pressure_pa: float, periods: int = 8
+) -> float:
+    """Mean openings per period of one valve at a fixed cylinder pressure, after settling."""
+    k = _valve_index(valve)
+    plant = _fixed_pressure_plant(params, pressure_pa)
+    duties = (duty, 0.0) if k == 0 else (0.0, duty)
+    plant.step(*duties)
+    n = 0
+    for _ in range(periods):
+        n += int(plant.step(*duties).openings[k])
+    return n / periods
+
+
+def opening_duty(params: PlantParams, valve: str, pressure_pa: float, tol: float = 0.0025) -> float:
+    """Smallest duty at which the valve opens once per period (5.1, Figure 5.2), by bisection."""
+    lo, hi = 0.0, 1.0
+    while hi - lo > tol:
+        mid = 0.5 * (lo + hi)
+        if openings_per_period(params, valve, mid, pressure_pa, periods=2) >= 1.0:
+            hi = mid
+        else:
+            lo = mid
+    return hi
+
+
+def reclose_limit_duty(
+    params: PlantParams, valve: str, pressure_pa: float, tol: float = 0.0025
+) -> float:
+    """Duty above which the plunger no longer re-seats between periods (5.1), by bisection.
+
+    Between the opening duty and this limit every period gives one opening;
+    above it the valve stays open and the periods give none.
+    """
+    lo = opening_duty(params, valve, pressure_pa)
+    hi = 1.0
+    while hi - lo > tol:
+        mid = 0.5 * (lo + hi)
+        if openings_per_period(params, valve, mid, pressure_pa, periods=4) >= 1.0:
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
+def fill_then_vent(
+    params: PlantParams, duty: float = 0.5, fill_periods: int = 25, vent_periods: int = 40
+) -> dict[str, np.ndarray]:
+    """The experiment of Figure 5.6: constant duty on the supply valve, then on the exhaust.
+
+    Returns per-period arrays: time, piston position, pressure and openings of each valve,
+    plus ``openings_before_motion``: exhaust openings until the piston first moves.
+    """
+    plant = Plant(params)
+    t, x, pr, op = [0.0], [plant.piston_position_m], [plant.pressure_pa], [(0, 0)]
+    for k in range(fill_periods + vent_periods):
+        duties = (duty, 0.0) if k < fill_periods else (0.0, duty)
+        r = plant.step(*duties)
+        t.append(plant.time_s)
+        x.append(plant.piston_position_m)
+        pr.append(plant.pressure_pa)
+        op.append(tuple(int(v) for v in r.openings))
+    x_arr = np.array(x)
+    op_arr = np.array(op)
+    start = fill_periods + 1
+    x_full = x_arr[fill_periods]
+    moved = np.nonzero(x_arr[start:] < x_full - 1e-6)[0]
+    first = start + int(moved[0]) if moved.size else len(x_arr)
+    before = int(op_arr[start:first, 1].sum()) + (
+        int(op_arr[first, 1]) if first < len(x_arr) else 0
+    )
+    return {
+        "t_s": np.array(t),
+        "position_m": x_arr,
+        "pressure_pa": np.array(pr),
+        "openings": op_arr,
+        "openings_before_motion": before,
+        "periods_before_motion": first - fill_periods,
+    }
+
+
+def pulse_steps(
+    params: PlantParams,
+    valve: str,
+    duty: float,
+    n_pulses: int,
+    pause_periods: int = 15,
+    start_position_m: float | None = None,
+) -> np.ndarray:
+    """Figure 5.7: single pulses separated by pauses; returns the position after each pause [m]."""
+    k = _valve_index(valve)
+    plant = Plant(params)
+    if start_position_m is not None:
+        plant.reset(position_m=start_position_m)
+    duties = (duty, 0.0) if k == 0 else (0.0, duty)
+    positions = [plant.piston_position_m]
+    for _ in range(n_pulses):
+        plant.step(*duties)
+        for _ in range(pause_periods):
+            plant.step(0.0, 0.0)
+        positions.append(plant.piston_position_m)
+    return np.array(positions)
+
+
+def open_time_after_edge(params: PlantParams, valve: str, duty: float, pressure_pa: float) -> float:
+    """Time [s] the plunger stays above its open threshold after the falling PWM edge (5.7)."""
+    k = _valve_index(valve)
+    plant = _fixed_pressure_plant(params, pressure_pa)
+    duties = (duty, 0.0) if k == 0 else (0.0, duty)
+    plant.step(*duties)
+    tr = plant.step(*duties, trace=True).trace
+    lift = tr[:, 1 + (L.X_SUP if k == 0 else L.X_EXH)]
+    thr = params.supply.open_threshold_fraction * (
+        params.supply.stroke_m if k == 0 else params.exhaust.stroke_m
+    )
+    edge = duty * params.period_s
+    after = (tr[:, 0] > edge) & (lift >= thr)
+    return float(tr[after, 0].max() - edge) if after.any() else 0.0
