@@ -160,3 +160,18 @@ def open_time_after_edge(params: PlantParams, valve: str, duty: float, pressure_
     edge = duty * params.period_s
     after = (tr[:, 0] > edge) & (lift >= thr)
     return float(tr[after, 0].max() - edge) if after.any() else 0.0
+
+
+def pressure_when_piston_leaves_x0(params: PlantParams, duty: float = 0.3) -> float:
+    """Cylinder pressure [Pa] at the last substep before the piston leaves x = 0 (5.5).
+
+    Starts vented (P = P_atm) at x = 0 and pulses the supply valve.
+    """
+    plant = Plant(params)
+    plant.reset(rest_state(params, 0.0, params.atmospheric_pressure_pa))
+    for _ in range(50):
+        tr = plant.step(duty, 0.0, trace=True).trace
+        moving = np.nonzero(tr[:, 1 + L.X_CYL] > 0.0)[0]
+        if moving.size:
+            return float(tr[moving[0] - 1, 1 + L.P_CYL])
+    raise RuntimeError("the piston never left x = 0 within 50 periods")

@@ -384,6 +384,14 @@ def step_period(y, p, duty_sup, duty_exh, counts, trace, ntrace):
     g0 = np.empty(N_GUARDS)
     g1 = np.empty(N_GUARDS)
     total = 0
+    _record(
+        trace,
+        ntrace,
+        0.0,
+        y,
+        p[L.VP_V_ON] if t_sup > 0.0 else p[L.VP_V_OFF],
+        p[L.NV + L.VP_V_ON] if t_exh > 0.0 else p[L.NV + L.VP_V_OFF],
+    )
     for s in range(3):
         a = edges[s]
         b = edges[s + 1]

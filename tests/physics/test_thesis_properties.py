@@ -70,19 +70,7 @@ def test_opening_duty_follows_cylinder_pressure():
 
 def test_piston_leaves_x0_at_about_2_bar():
     """5.5: the cylinder pressure is ~2 bar absolute when the piston leaves x = 0 (±0.3 bar)."""
-    plant = Plant(
-        NOMINAL,
-    )
-    plant.reset(rest_state(NOMINAL, 0.0, P_ATM))
-    for _ in range(10):
-        r = plant.step(0.3, 0.0, trace=True)
-        tr = r.trace
-        moving = np.nonzero(tr[:, 1 + L.X_CYL] > 0.0)[0]
-        if moving.size:
-            p_leave = tr[moving[0] - 1, 1 + L.P_CYL]
-            break
-    else:
-        pytest.fail("piston never left x = 0")
+    p_leave = A.pressure_when_piston_leaves_x0(NOMINAL)
     assert abs(p_leave - 2.0e5) <= 0.3e5, p_leave
 
 

@@ -1,0 +1,159 @@
+"""The README's main job on built-in defaults: the thesis's Figure 5.6 experiment, simulated.
+
+Writes ``fig5_6_fill_then_vent.png`` (piston position, cylinder pressure, coil
+currents and openings over 50 % supply then 50 % exhaust), ``properties.md``
+(the chapter-5 figures measured on the nominal plant) and ``config.yaml`` (the
+plant parameters used) into the output folder.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from pathlib import Path
+
+import numpy as np
+
+from pneumo_env import analysis as A
+from pneumo_env.params import PlantParams
+from pneumo_env.physics import layout as L
+from pneumo_env.plant import Plant
+
+
+def _fill_vent_trace(params: PlantParams, duty: float, fill: int, vent: int):
+    plant = Plant(params)
+    rows, ends = [], []
+    for k in range(fill + vent):
+        r = plant.step(duty, 0.0, trace=True) if k < fill else plant.step(0.0, duty, trace=True)
+        tr = r.trace.copy()
+        tr[:, 0] += plant.time_s - params.period_s
+        rows.append(tr)
+        ends.append((plant.time_s, *r.openings))
+    return np.concatenate(rows), np.array(ends)
+
+
+def plot_fill_vent(
+    params: PlantParams, path: Path, duty: float = 0.5, fill: int = 25, vent: int = 40
+) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    tr, ends = _fill_vent_trace(params, duty, fill, vent)
+    t = tr[:, 0]
+    fig, ax = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
+    ax[0].plot(t, tr[:, 1 + L.X_CYL] * 1e3, color="k")
+    ax[0].axvline(fill * params.period_s, color="grey", ls="--", lw=0.8)
+    ax[0].set_ylabel("piston position [mm]")
+    ax[0].set_title(f"Figure 5.6, simulated: {duty:.0%} on the supply valve, then on the exhaust")
+    ax[1].plot(t, tr[:, 1 + L.P_CYL] / 1e5, color="tab:blue")
+    ax[1].set_ylabel("cylinder pressure [bar abs]")
+    ax[2].plot(t, tr[:, 1 + L.I_SUP] * 1e3, label="supply", color="tab:green")
+    ax[2].plot(t, tr[:, 1 + L.I_EXH] * 1e3, label="exhaust", color="tab:red")
+    ax[2].set_ylabel("coil current [mA]")
+    ax[2].legend(loc="upper right")
+    ax[3].plot(t, tr[:, 1 + L.X_SUP] * 1e3, color="tab:green")
+    ax[3].plot(t, tr[:, 1 + L.X_EXH] * 1e3, color="tab:red")
+    ax[3].set_ylabel("plunger lift [mm]")
+    ax[3].set_xlabel("time [s]")
+    for a in ax:
+        a.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def measure_properties(params: PlantParams) -> list[tuple[str, str, str]]:
+    """(property, thesis, this plant) rows for the chapter-5 facts."""
+    c = params.cylinder
+    p_x0 = params.rest_pressure_pa
+    p_full = (
+        params.atmospheric_pressure_pa
+        + (c.spring_rate_n_per_m * c.stroke_m + c.spring_preload_n) / c.piston_area_m2
+    )
+    rows = []
+    for valve, p_lo, p_hi in (("supply", p_x0, p_full), ("exhaust", p_x0, p_full)):
+        lo = A.opening_duty(params, valve, p_lo)
+        hi = A.opening_duty(params, valve, p_hi)
+        thesis = "~20 % / ~30 %" if valve == "supply" else "~30 % / ~20 %"
+        rows.append(
+            (f"{valve} valve opens at (x = 0 / full stroke)", thesis, f"{lo:.1%} / {hi:.1%}")
+        )
+        lim_lo = A.reclose_limit_duty(params, valve, p_lo)
+        lim_hi = A.reclose_limit_duty(params, valve, p_hi)
+        rows.append(
+            (
+                f"{valve} valve no longer re-closes above (x = 0 / full)",
+                "~80-85 %",
+                f"{lim_lo:.1%} / {lim_hi:.1%}",
+            )
+        )
+    fv = A.fill_then_vent(params)
+    rows.append(
+        (
+            "exhaust openings at 50 % before the piston moves (Fig. 5.6)",
+            "about 5",
+            str(fv["openings_before_motion"]),
+        )
+    )
+    rows.append(
+        (
+            "pressure when the piston leaves x = 0 (5.5)",
+            "~2 bar",
+            f"{A.pressure_when_piston_leaves_x0(params) / 1e5:.2f} bar",
+        )
+    )
+    sup = np.diff(A.pulse_steps(params, "supply", 0.3, 6)) * 1e3
+    exh = -np.diff(A.pulse_steps(params, "exhaust", 0.3, 6, start_position_m=c.stroke_m))[1:] * 1e3
+    rows.append(
+        (
+            "30 % supply pulse steps from x = 0 [mm] (Fig. 5.7)",
+            "shrinking",
+            " ".join(f"{v:.2f}" for v in sup),
+        )
+    )
+    rows.append(
+        (
+            "30 % exhaust pulse steps from full stroke [mm] (Fig. 5.7)",
+            "near-equal",
+            " ".join(f"{v:.2f}" for v in exh),
+        )
+    )
+    diode = params.replace(supply=dataclasses.replace(params.supply, off_phase="diode"))
+    rows.append(
+        (
+            "supply open after falling edge, 50 %, 3 bar: clamp / diode (5.7)",
+            "longer with diode",
+            f"{A.open_time_after_edge(params, 'supply', 0.5, 3e5) * 1e3:.1f} ms / "
+            f"{A.open_time_after_edge(diode, 'supply', 0.5, 3e5) * 1e3:.1f} ms",
+        )
+    )
+    return rows
+
+
+def run(out: Path) -> Path:
+    out.mkdir(parents=True, exist_ok=True)
+    params = PlantParams()
+    t0 = time.perf_counter()
+    plot_fill_vent(params, out / "fig5_6_fill_then_vent.png")
+    rows = measure_properties(params)
+    params.to_yaml(out / "config.yaml")
+    lines = [
+        "# Chapter-5 properties of the nominal plant",
+        "",
+        "Produced by `pneumo-env demo` (deterministic: no random draws).",
+        "",
+        "| property | thesis | this plant |",
+        "|---|---|---|",
+    ]
+    lines += [f"| {a} | {b} | {c} |" for a, b, c in rows]
+    lines += [
+        "",
+        f"Plot: `{out / 'fig5_6_fill_then_vent.png'}`; parameters: `{out / 'config.yaml'}`",
+        f"Wall time: {time.perf_counter() - t0:.1f} s",
+    ]
+    text = "\n".join(lines) + "\n"
+    (out / "properties.md").write_text(text)
+    print(text)
+    return out
