@@ -32,11 +32,11 @@ def check_range(
     lo_open: bool = False,
     hi_open: bool = False,
 ) -> None:
-    """Raise ValueError unless lo <= value <= hi (open ends excluded); NaN always fails."""
+    """Raise ValueError unless lo <= value <= hi (open ends excluded); NaN and ±inf always fail."""
     ok = isinstance(value, (int, float, np.floating, np.integer)) and not isinstance(value, bool)
     if ok:
         v = float(value)
-        ok = math.isfinite(v) or (math.isinf(hi) and v == math.inf and not hi_open)
+        ok = math.isfinite(v)
         ok = ok and (v > lo if lo_open else v >= lo) and (v < hi if hi_open else v <= hi)
     if not ok:
         left = "(" if lo_open else "["

@@ -107,6 +107,9 @@ def compare_to_reference(params, duties: np.ndarray, h_ref: float = 1e-6) -> dic
     c_fast = np.zeros(2, dtype=np.int64)
     c_ref = np.zeros(2, dtype=np.int64)
     fast, ref = [y.copy()], [yr.copy()]
+    # warm-up on copies, so that loading the compiled kernels is not timed
+    step_period(y.copy(), p, 0.5, 0.0, c_fast.copy(), trace, ntrace)
+    reference_period(yr.copy(), p, 0.5, 0.0, 1e-4, c_ref.copy())
     t_fast = t_ref = 0.0
     for ds, de in np.asarray(duties, dtype=float):
         t0 = time.perf_counter()
