@@ -1,8 +1,10 @@
 """Physical parameters of the actuator: frozen, validated dataclasses with SI units.
 
 The thesis publishes no numbers. Every default below carries its unit and its
-provenance; ``docs/parameters.md`` has the same table with the reasoning. An
-impossible value raises ``ValueError`` naming the field, the value and the
+provenance; "ref. set" marks a value taken from the independent starting set in
+``shared/reference/parameters.md`` and verified here by
+``tests/physics/test_thesis_properties.py``; ``docs/parameters.md`` has the same table.
+An impossible value raises ``ValueError`` naming the field, the value and the
 allowed range. ``PlantParams.to_array()`` converts once into the flat float64
 vector the numba kernels read (positions named in :mod:`pneumo_env.physics.layout`).
 """
@@ -65,27 +67,27 @@ class ValveParams:
     coil_temperature_k: float = 300.0
     """T_c [K], coil temperature (5.1). Default = T_0 (cold coil, 27 °C)."""
     inductance_h: float = 0.46
-    """L_0 [H] of (2.7), plunger seated. Fitted: τ = L_0/R_0 = 4.6 ms (parameters.md)."""
+    """L_0 [H] of (2.7), plunger seated. Fitted: τ = L_0/R_0 = 4.6 ms (ref. set)."""
     inductance_slope_h_per_m: float = 100.0
-    """α_L [H/m] of (2.7): +11 % inductance over the plunger stroke. Fitted (parameters.md)."""
+    """α_L [H/m] of (2.7): +11 % inductance over the plunger stroke. Fitted (ref. set)."""
     turns: float = 4400.0
-    """N [-], coil turns in (2.13). Effective fitted value with A_p and x_0 (parameters.md)."""
+    """N [-], coil turns in (2.13). Effective fitted value with A_p and x_0 (ref. set)."""
     pole_area_m2: float = 7.85e-5
-    """A_p [m²] of (2.13). Ø10 mm plunger (parameters.md)."""
+    """A_p [m²] of (2.13). Ø10 mm plunger (ref. set)."""
     air_gap_m: float = 2.6e-3
     """x_0 [m] of (2.12): effective gap at x_p = 0 (gap + iron path + fringing). Fitted."""
     stroke_m: float = 0.5e-3
-    """x_p,max [m]. d_o/4: the curtain area π·d_o·x equals the port area (parameters.md)."""
+    """x_p,max [m]. d_o/4: the curtain area π·d_o·x equals the port area (ref. set)."""
     plunger_mass_kg: float = 5e-3
-    """m_p [kg] of (2.15). Steel armature ≈ Ø10×10 mm (parameters.md)."""
+    """m_p [kg] of (2.15). Steel armature ≈ Ø10×10 mm (ref. set)."""
     spring_rate_n_per_m: float = 500.0
-    """k_p [N/m] of (2.15). Assumed; the thresholds are insensitive to it (parameters.md)."""
+    """k_p [N/m] of (2.15). Assumed; the thresholds are insensitive to it (ref. set)."""
     spring_preload_n: float = 4.6
     """F_pld [N] of (2.15). Above the 2.26 N pressure force at 7.2 bar ΔP: the valve stays shut."""
     damping_n_s_per_m: float = 0.8
-    """b_p [N·s/m] of (2.15). Fitted (parameters.md)."""
+    """b_p [N·s/m] of (2.15). Fitted (ref. set)."""
     orifice_diameter_m: float = 2.0e-3
-    """d_o [m] of (2.14), (2.16). Small 2/2 valve class (parameters.md)."""
+    """d_o [m] of (2.14), (2.16). Small 2/2 valve class (ref. set)."""
     discharge_coefficient: float = 0.8
     """C_d [-] of (2.19). Sharp-edged poppet, literature 0.6-0.85."""
     off_phase: str = "clamp"
@@ -182,21 +184,22 @@ class CylinderParams:
     stroke_m: float = 30e-3
     """x_cyl,max [m]. Typical EGR butterfly actuator stroke."""
     piston_mass_kg: float = 0.25
-    """m_piston [kg] of (2.23): piston + rod + linkage + 1/3 spring (parameters.md)."""
+    """m_piston [kg] of (2.23): piston + rod + linkage + 1/3 spring (ref. set)."""
     spring_rate_n_per_m: float = 27e3
-    """k_cyl [N/m] of (2.23). Tuned to the 'five openings' fact of thesis 5.4 (parameters.md)."""
+    """k_cyl [N/m] of (2.23). Tuned to the 'five openings' fact of thesis 5.4 (ref. set)."""
     spring_preload_n: float = 194.0
     """F_cylpld [N] of (2.23). Fitted to thesis 5.5: P(x = 0) = P_atm + F/A = 2.0 bar."""
     static_friction_n: float = 40.0
-    """F_s [N] of (2.24). Estimate for seals + shaft: ±0.20 bar hysteresis (parameters.md)."""
+    """F_s [N] of (2.24). Estimate for seals + shaft: ±0.20 bar hysteresis (ref. set)."""
     coulomb_friction_n: float = 30.0
-    """Coulomb part of F(v) [N] in (2.24). Estimate (parameters.md)."""
+    """Coulomb part of F(v) [N] in (2.24). Estimate (ref. set)."""
     viscous_friction_n_s_per_m: float = 150.0
-    """Viscous part of F(v) [N·s/m] in (2.24). Damping ratio ≈ 0.7 (parameters.md)."""
+    """Viscous part of F(v) [N·s/m] in (2.24). b/(2√(k_cyl·m)) = 0.91; ≈ 0.6 with the gas
+    stiffness at mid stroke (ref. set)."""
     karnopp_band_m_s: float = 1e-4
     """Δv [m/s] of (2.24). Modelling choice (thesis: Karnopp [5])."""
     dead_volume_m3: float = 15e-6
-    """V_d [m³] of (2.27): hose + end clearance; 10-25 cm³ changes little (parameters.md)."""
+    """V_d [m³] of (2.27): hose + end clearance; 10-25 cm³ changes little (ref. set)."""
     heat_conductance_w_per_k: float = 0.15
     """h·A [W/K] gas-to-wall, thermal model of 5.3 only. Chosen: gas thermal time constant
     m·c_v/(h·A) ≈ 1 s at mid stroke, the slow pressure recovery of Figure 5.5."""
@@ -230,7 +233,7 @@ class CylinderParams:
 class SolverParams:
     """Substep lengths of the hybrid RK4 integrator (see ``physics/integrator.py``)."""
 
-    fine_step_s: float = 200e-6
+    fine_step_s: float = 100e-6
     """Substep [s] while a plunger is in flight."""
     piston_step_s: float = 200e-6
     """Substep [s] while the piston slides and both plungers rest on a stop."""

@@ -59,6 +59,8 @@ def rest_state(
 
 def check_duty(name: str, duty: float) -> float:
     """A duty in [0, 1] as float; anything else (NaN included) raises ValueError."""
+    if isinstance(duty, bool):
+        raise ValueError(f"{name}={duty!r} is a bool, not a duty; allowed range [0, 1]")
     try:
         d = float(duty)
     except (TypeError, ValueError):

@@ -11,8 +11,10 @@ How a period is integrated
   on a guard function: plunger lift-off and release (net force through zero),
   plunger impact on a stop, piston break-away (|F_e| through F_s), piston stop
   or reversal (velocity through zero), the piston leaving the Karnopp band
-  |v| < Δv (where friction steps from F_s to F(v)), piston impact on a stop, and the coil
-  current reaching zero behind a diode or clamp. The step is cut at the event.
+  |v| < Δv (where friction steps from F_s to F(v)), piston impact on a stop, the coil
+  current reaching zero behind a diode or clamp, and an armed plunger crossing its
+  open threshold (so that the opening count never misses a short lift). The step is
+  cut at the event.
 * Impacts are plastic: the plunger or piston stops on the stop (no bounce).
 * Exact quiet path: while both plungers are seated and the piston is held
   (isothermal model), nothing moves but the two coil currents, whose solution
@@ -52,7 +54,7 @@ from pneumo_env.physics.rhs import (
 )
 from pneumo_env.physics.valve import plunger_net_force
 
-N_GUARDS = 10
+N_GUARDS = 12
 INACTIVE = 1e300
 N_TRACE_COLS = 1 + L.N_STATE + 2  # t, state, coil voltages
 EVENT_TIME_TOL = 1e-6  # s, bracket width at which event location stops
@@ -90,7 +92,12 @@ def _valve_guards(y, p, k, mode, g):
     if mode == FLYING:
         g[2 * k] = y[off + 1]  # seat
         g[2 * k + 1] = p[base + L.VP_X_MAX] - y[off + 1]  # full lift
+        # An armed plunger crossing the open threshold: located, so that a short lift
+        # peaking between two step ends is still counted.
+        armed = y[L.ARMED_SUP + k] > 0.5
+        g[10 + k] = p[base + L.VP_OPEN_THRESHOLD] - y[off + 1] if armed else INACTIVE
         return
+    g[10 + k] = INACTIVE
     dp = port_pressure_difference(y, p, k)
     f = plunger_net_force(p, base, y[off], y[off + 1], 0.0, dp)
     g[2 * k] = -f if mode == SEATED else f  # lift-off / release

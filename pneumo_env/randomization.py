@@ -1,0 +1,253 @@
+"""Domain randomisation: which plant parameters vary between episodes, and how far.
+
+A :class:`RandomizationConfig` is frozen and validated; every range is a ``(low, high)``
+tuple drawn uniformly, ``None`` means "keep the base value". The default config changes
+nothing (the nominal env). :meth:`RandomizationConfig.sample` builds one episode's
+:class:`~pneumo_env.params.PlantParams` from the base parameters and draws from the env's
+``np_random`` only, always in the same order, so a seed fixes the episode.
+
+What varies and why (thesis chapter 5):
+
+* coil temperature of each valve (5.1): the coil resistance, hence current and force, and the
+  duty at which a plunger starts to lift (≈30 % PWM cold acts like ≈40 % hot, Figure 5.3);
+* free-wheel diode present or not (5.7): ``off_phase`` "diode" (slow current decay) or
+  "clamp" (fast decay);
+* part-to-part spread of each valve: discharge coefficient, spring preload, coil resistance R_0
+  (relative, e.g. 0.1 = ±10 %);
+* supply pressure (5.4) and cylinder friction (4.3: "the friction in the cylinder has great
+  influence");
+* the position sensor's noise.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from pneumo_env.params import PlantParams, ValveParams
+
+ABSOLUTE_ZERO_C = -273.15
+MAX_COIL_C = 1000.0 + ABSOLUTE_ZERO_C  # ValveParams.coil_temperature_k <= 1000 K
+Range = tuple[float, float]
+
+
+def _as_range(owner: str, name: str, value: Any, lo: float, hi: float) -> Range | None:
+    if value is None:
+        return None
+    try:
+        low, high = (float(v) for v in value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{owner}.{name}={value!r} must be a (low, high) pair or None") from None
+    if not (math.isfinite(low) and math.isfinite(high)) or low > high:
+        raise ValueError(f"{owner}.{name}={value!r}: need finite low <= high")
+    if low < lo or high > hi:
+        raise ValueError(f"{owner}.{name}={value!r} is outside the allowed range [{lo}, {hi}]")
+    return (low, high)
+
+
+@dataclass(frozen=True, slots=True)
+class RandomizationConfig:
+    """Per-episode parameter ranges; every field ``None`` (or 0 spread) = off."""
+
+    supply_coil_temperature_c: Range | None = None
+    """(low, high) of the supply coil temperature [°C], e.g. (-20, 120)."""
+    exhaust_coil_temperature_c: Range | None = None
+    """(low, high) of the exhaust coil temperature [°C]."""
+    supply_diode_probability: float | None = None
+    """Probability [-] that the supply valve has a free-wheel diode ("diode", else "clamp")."""
+    exhaust_diode_probability: float | None = None
+    """Probability [-] that the exhaust valve has a free-wheel diode."""
+    discharge_coefficient_spread: float = 0.0
+    """Relative spread [-] of each valve's C_d: factor uniform in [1 − s, 1 + s]."""
+    spring_preload_spread: float = 0.0
+    """Relative spread [-] of each valve's spring preload F_pld."""
+    coil_resistance_spread: float = 0.0
+    """Relative spread [-] of each valve's coil resistance R_0."""
+    supply_pressure_pa: Range | None = None
+    """(low, high) of the absolute supply pressure [Pa], e.g. (7.0e5, 8.5e5)."""
+    friction_scale: Range | None = None
+    """(low, high) factor [-] on the cylinder's static, Coulomb and viscous friction."""
+    sensor_noise_std: Range | None = None
+    """(low, high) of the position sensor noise std [fraction of stroke]; None = the env's."""
+
+    def __post_init__(self) -> None:
+        owner = "RandomizationConfig"
+        for name in ("supply_coil_temperature_c", "exhaust_coil_temperature_c"):
+            value = _as_range(owner, name, getattr(self, name), ABSOLUTE_ZERO_C, MAX_COIL_C)
+            if value is not None and value[0] <= ABSOLUTE_ZERO_C:
+                raise ValueError(f"{owner}.{name}={value!r} is at or below absolute zero")
+            object.__setattr__(self, name, value)
+        for name, hi in (
+            ("supply_pressure_pa", 1e7),
+            ("friction_scale", 100.0),
+            ("sensor_noise_std", 1.0),
+        ):
+            object.__setattr__(self, name, _as_range(owner, name, getattr(self, name), 0.0, hi))
+        for name in ("supply_diode_probability", "exhaust_diode_probability"):
+            p = getattr(self, name)
+            if p is not None and not (isinstance(p, (int, float)) and 0.0 <= p <= 1.0):
+                raise ValueError(f"{owner}.{name}={p!r} is outside the allowed range [0, 1]")
+        for name in (
+            "discharge_coefficient_spread",
+            "spring_preload_spread",
+            "coil_resistance_spread",
+        ):
+            s = getattr(self, name)
+            if not (isinstance(s, (int, float)) and 0.0 <= s < 1.0):
+                raise ValueError(f"{owner}.{name}={s!r} is outside the allowed range [0, 1)")
+
+    @property
+    def enabled(self) -> bool:
+        """True if anything is randomised."""
+        return self != RandomizationConfig()
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> RandomizationConfig:
+        """Build from a mapping; unknown keys raise ValueError naming them."""
+        if not isinstance(data, dict):
+            raise ValueError(f"randomization config must be a mapping, got {data!r}")
+        valid = {f.name for f in dataclasses.fields(cls)}
+        for key in data:
+            if key not in valid:
+                raise ValueError(
+                    f"RandomizationConfig has no field {key!r}; valid fields: {sorted(valid)}"
+                )
+        return cls(**data)
+
+    @classmethod
+    def from_yaml(cls, path: str | Path) -> RandomizationConfig:
+        """Load from YAML (optionally under a top-level ``randomization:`` key)."""
+        import yaml
+
+        with open(path) as fh:
+            data = yaml.safe_load(fh) or {}
+        if isinstance(data, dict) and isinstance(data.get("randomization"), dict):
+            data = data["randomization"]
+        return cls.from_dict(data)
+
+    def sample(
+        self, rng: np.random.Generator, base: PlantParams
+    ) -> tuple[PlantParams, float | None]:
+        """One episode's plant parameters and sensor noise std (None: keep the env's).
+
+        Args:
+            rng: the env's ``np_random``.
+            base: the nominal parameters the draws modify.
+
+        Returns:
+            ``(params, sensor_noise_std)``.
+
+        Raises:
+            ValueError: a draw gives invalid plant parameters (e.g. a spring preload too weak
+                for the drawn supply pressure); the message names the field.
+        """
+        if not self.enabled:
+            return base, None
+        valves = []
+        for valve, temp, diode in (
+            (base.supply, self.supply_coil_temperature_c, self.supply_diode_probability),
+            (base.exhaust, self.exhaust_coil_temperature_c, self.exhaust_diode_probability),
+        ):
+            valves.append(self._sample_valve(rng, valve, temp, diode))
+        changes: dict[str, Any] = {"supply": valves[0], "exhaust": valves[1]}
+        if self.supply_pressure_pa is not None:
+            changes["supply_pressure_pa"] = rng.uniform(*self.supply_pressure_pa)
+        if self.friction_scale is not None:
+            f = rng.uniform(*self.friction_scale)
+            c = base.cylinder
+            changes["cylinder"] = dataclasses.replace(
+                c,
+                static_friction_n=c.static_friction_n * f,
+                coulomb_friction_n=c.coulomb_friction_n * f,
+                viscous_friction_n_s_per_m=c.viscous_friction_n_s_per_m * f,
+            )
+        noise = None if self.sensor_noise_std is None else rng.uniform(*self.sensor_noise_std)
+        return dataclasses.replace(base, **changes), noise
+
+    def _sample_valve(
+        self,
+        rng: np.random.Generator,
+        valve: ValveParams,
+        temperature_c: Range | None,
+        diode_probability: float | None,
+    ) -> ValveParams:
+        changes: dict[str, Any] = {}
+        if temperature_c is not None:
+            changes["coil_temperature_k"] = rng.uniform(*temperature_c) - ABSOLUTE_ZERO_C
+        if diode_probability is not None:
+            changes["off_phase"] = "diode" if rng.random() < diode_probability else "clamp"
+        for name, spread in (
+            ("discharge_coefficient", self.discharge_coefficient_spread),
+            ("spring_preload_n", self.spring_preload_spread),
+            ("coil_resistance_ohm", self.coil_resistance_spread),
+        ):
+            if spread > 0.0:
+                value = getattr(valve, name) * rng.uniform(1.0 - spread, 1.0 + spread)
+                if name == "discharge_coefficient":
+                    value = min(value, 1.0)
+                changes[name] = value
+        return dataclasses.replace(valve, **changes) if changes else valve
+
+
+def episode_summary(params: PlantParams, sensor_noise_std: float) -> dict[str, Any]:
+    """The randomisable quantities of one episode, for ``info["episode_params"]``."""
+    out: dict[str, Any] = {}
+    for name in ("supply", "exhaust"):
+        v: ValveParams = getattr(params, name)
+        out[f"{name}_coil_temperature_c"] = v.coil_temperature_k + ABSOLUTE_ZERO_C
+        out[f"{name}_coil_resistance_ohm"] = v.coil_resistance_at_temperature_ohm
+        out[f"{name}_freewheel_diode"] = v.off_phase == "diode"
+        out[f"{name}_discharge_coefficient"] = v.discharge_coefficient
+        out[f"{name}_spring_preload_n"] = v.spring_preload_n
+    c = params.cylinder
+    out["supply_pressure_pa"] = params.supply_pressure_pa
+    out["static_friction_n"] = c.static_friction_n
+    out["coulomb_friction_n"] = c.coulomb_friction_n
+    out["viscous_friction_n_s_per_m"] = c.viscous_friction_n_s_per_m
+    out["sensor_noise_std"] = sensor_noise_std
+    return out
+
+
+TRAINING = RandomizationConfig(
+    supply_coil_temperature_c=(-20.0, 120.0),
+    exhaust_coil_temperature_c=(-20.0, 120.0),
+    supply_diode_probability=0.5,
+    exhaust_diode_probability=0.5,
+    discharge_coefficient_spread=0.1,
+    spring_preload_spread=0.1,
+    coil_resistance_spread=0.1,
+    supply_pressure_pa=(7.0e5, 8.5e5),
+    friction_scale=(0.5, 1.5),
+    sensor_noise_std=(0.0, 0.005),
+)
+"""The randomisation of the ``...Randomized-v0`` IDs; ``configs/randomization_default.yaml``
+holds the same numbers (a test keeps them equal)."""
+
+NAMED = {"none": RandomizationConfig(), "training": TRAINING}
+
+
+def make_randomization(spec: Any) -> RandomizationConfig:
+    """A config from None (off), a config, a mapping, a name in :data:`NAMED` or a YAML path.
+
+    Raises:
+        ValueError: unknown name, unknown field or invalid range.
+    """
+    if spec is None:
+        return RandomizationConfig()
+    if isinstance(spec, RandomizationConfig):
+        return spec
+    if isinstance(spec, dict):
+        return RandomizationConfig.from_dict(spec)
+    if isinstance(spec, str) and spec in NAMED:
+        return NAMED[spec]
+    if isinstance(spec, (str, Path)) and str(spec).endswith((".yaml", ".yml")):
+        return RandomizationConfig.from_yaml(spec)
+    raise ValueError(
+        f"randomization={spec!r} must be None, a RandomizationConfig, a mapping, a YAML path "
+        f"or one of {sorted(NAMED)}"
+    )

@@ -1,0 +1,204 @@
+"""Behaviour of the single env: determinism, copies, actions, observations, info, render."""
+
+from __future__ import annotations
+
+import copy
+import pickle
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+from pneumo_env.envs import PneumoActuatorEnv
+from pneumo_env.physics import layout as L
+from pneumo_env.randomization import TRAINING
+
+
+@pytest.mark.parametrize("env_id", ["PneumoActuator-v0", "PneumoActuatorRandomized-v0"])
+def test_same_seed_same_rollout_different_seed_differs(env_id: str, rollout) -> None:
+    a = rollout(gym.make(env_id), seed=3, n=60)
+    b = rollout(gym.make(env_id), seed=3, n=60)
+    c = rollout(gym.make(env_id), seed=4, n=60)
+    for key in a:
+        np.testing.assert_array_equal(a[key], b[key])
+    assert not np.array_equal(a["obs"], c["obs"])
+
+
+def test_reset_without_seed_continues_the_generator() -> None:
+    env = gym.make("PneumoActuator-v0")
+    first, _ = env.reset(seed=0)
+    second, _ = env.reset()
+    assert not np.array_equal(first, second)
+
+
+@pytest.mark.parametrize("clone", [copy.deepcopy, lambda e: pickle.loads(pickle.dumps(e))])
+def test_copy_mid_episode_continues_identically(clone) -> None:
+    env = gym.make("PneumoActuatorRandomized-v0", sensor_noise_std=0.01, history=2)
+    rng = np.random.default_rng(0)
+    env.reset(seed=11)
+    for _ in range(30):
+        env.step(rng.uniform(-1, 1, 1).astype(np.float32))
+    twin = clone(env)
+    actions = rng.uniform(-1, 1, (40, 1)).astype(np.float32)
+    for a in actions:
+        o1, r1, te1, tr1, i1 = env.step(a)
+        o2, r2, te2, tr2, i2 = twin.step(a)
+        np.testing.assert_array_equal(o1, o2)
+        assert (r1, te1, tr1) == (r2, te2, tr2)
+        assert i1["state"] == i2["state"]
+
+
+@pytest.mark.parametrize(
+    ("mode", "wild", "tame"),
+    [
+        ("signed", [5.0], [1.0]),
+        ("signed", [-3.0], [-1.0]),
+        ("two_channel", [2.0, -1.0], [1.0, 0.0]),
+        ("two_channel", [-0.5, 7.0], [0.0, 1.0]),
+    ],
+)
+def test_out_of_range_actions_act_clipped(mode: str, wild: list, tame: list) -> None:
+    envs = [PneumoActuatorEnv(action_mode=mode) for _ in range(2)]
+    for env in envs:
+        env.reset(seed=5)
+    for _ in range(10):
+        o1, r1, *_, i1 = envs[0].step(np.array(wild, np.float32))
+        o2, r2, *_, i2 = envs[1].step(np.array(tame, np.float32))
+        np.testing.assert_array_equal(o1, o2)
+        assert r1 == r2 and i1["state"] == i2["state"]
+        assert envs[0].observation_space.contains(o1)
+
+
+@pytest.mark.parametrize("mode", ["signed", "two_channel"])
+def test_nan_action_raises(mode: str) -> None:
+    env = PneumoActuatorEnv(action_mode=mode)
+    env.reset(seed=0)
+    bad = np.full(env.action_space.shape, np.nan, np.float32)
+    with pytest.raises(ValueError, match="NaN"):
+        env.step(bad)
+
+
+def test_wrong_action_shape_raises() -> None:
+    env = PneumoActuatorEnv()
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match="shape"):
+        env.step(np.zeros(3, np.float32))
+
+
+def test_signed_action_drives_one_valve() -> None:
+    env = PneumoActuatorEnv()
+    env.reset(seed=0, options={"initial_position": 0.5})
+    _, _, _, _, info = env.step(np.array([0.6], np.float32))
+    assert info["duties"] == {"supply": pytest.approx(0.6), "exhaust": 0.0}
+    _, _, _, _, info = env.step(np.array([-0.3], np.float32))
+    assert info["duties"] == {"supply": 0.0, "exhaust": pytest.approx(0.3)}
+
+
+def test_supply_raises_and_exhaust_lowers_the_piston() -> None:
+    env = PneumoActuatorEnv()
+    env.reset(seed=0, options={"initial_position": 0.5})
+    x0 = env._state[L.X_CYL]
+    for _ in range(10):
+        *_, info = env.step(np.array([1.0], np.float32))
+    assert info["state"]["piston_position_m"] > x0
+    assert info["openings"]["supply"] + info["openings"]["exhaust"] <= 1
+    for _ in range(40):
+        *_, info = env.step(np.array([-1.0], np.float32))
+    assert info["state"]["piston_position_m"] < x0
+
+
+def test_info_contents() -> None:
+    env = PneumoActuatorEnv(randomization=TRAINING)
+    _, info = env.reset(seed=2)
+    assert set(info["state"]) == set(L.STATE_NAMES)
+    params = info["episode_params"]
+    for key in (
+        "supply_coil_temperature_c",
+        "exhaust_freewheel_diode",
+        "supply_pressure_pa",
+        "static_friction_n",
+        "sensor_noise_std",
+    ):
+        assert key in params
+    assert -20.0 <= params["supply_coil_temperature_c"] <= 120.0
+    _, reward, _, _, info = env.step(np.array([1.0], np.float32))
+    assert reward == pytest.approx(-sum(info["reward_terms"].values()))
+    assert set(info["openings"]) == {"supply", "exhaust"}
+
+
+def test_opening_is_charged() -> None:
+    env = PneumoActuatorEnv(error_weight=0.0, duty_weight=0.0, opening_weight=2.0)
+    env.reset(seed=0, options={"initial_position": 0.5})
+    rewards, openings = [], []
+    for _ in range(5):
+        _, r, *_, info = env.step(np.array([1.0], np.float32))
+        rewards.append(r)
+        openings.append(sum(info["openings"].values()))
+    assert sum(openings) >= 1
+    np.testing.assert_allclose(rewards, -2.0 * np.array(openings))
+
+
+def test_observation_options_stay_in_space() -> None:
+    env = PneumoActuatorEnv(
+        history=4,
+        privileged=True,
+        include_coil_resistance=True,
+        sensor_noise_std=0.05,
+        quantization_step=0.01,
+        randomization="training",
+        action_mode="two_channel",
+    )
+    obs, _ = env.reset(seed=1)
+    rng = np.random.default_rng(1)
+    for _ in range(50):
+        assert env.observation_space.contains(obs)
+        q = obs[0] / 0.01
+        assert abs(q - round(q)) < 1e-3 or obs[0] in (-0.25, 1.25)
+        obs, *_ = env.step(rng.uniform(-0.5, 1.5, 2).astype(np.float32))
+
+
+def test_history_shifts() -> None:
+    env = PneumoActuatorEnv(history=2)
+    env.reset(seed=0)
+    actions = [0.5, -0.25, 0.75]
+    for a in actions:
+        obs, *_ = env.step(np.array([a], np.float32))
+    assert obs[3] == pytest.approx(0.75)  # previous action
+    np.testing.assert_allclose(obs[6:8], [-0.25, 0.5])  # actions t-2, t-3
+
+
+def test_reset_options() -> None:
+    env = PneumoActuatorEnv()
+    obs, _ = env.reset(seed=0, options={"initial_position": 0.25, "reference": [0.6] * 10})
+    assert obs[0] == pytest.approx(0.25) and obs[1] == pytest.approx(0.6)
+    with pytest.raises(ValueError, match="bogus"):
+        env.reset(options={"bogus": 1})
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "field"),
+    [
+        ({"action_mode": "fancy"}, "action_mode"),
+        ({"history": -1}, "history"),
+        ({"initial_position": (0.8, 0.2)}, "initial_position"),
+        ({"sensor_noise_std": -0.1}, "sensor_noise_std"),
+        ({"opening_weight": -1.0}, "opening_weight"),
+        ({"reference": "square_wave"}, "square_wave"),
+        ({"randomization": {"coil_temp": (0, 1)}}, "coil_temp"),
+        ({"params": {"supply": {"bogus_field": 1}}}, "bogus_field"),
+        ({"render_mode": "ascii"}, "render_mode"),
+    ],
+)
+def test_bad_arguments_name_the_field(kwargs: dict, field: str) -> None:
+    with pytest.raises(ValueError, match=field):
+        PneumoActuatorEnv(**kwargs)
+
+
+def test_render_rgb_array() -> None:
+    env = PneumoActuatorEnv(render_mode="rgb_array")
+    env.reset(seed=0)
+    for _ in range(20):
+        env.step(np.array([0.5], np.float32))
+    frame = env.render()
+    assert frame.ndim == 3 and frame.shape[2] == 3 and frame.dtype == np.uint8
+    env.close()

@@ -1,0 +1,107 @@
+"""Gymnasium's and SB3's env checkers, imports, registration."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import gymnasium as gym
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+from pneumo_env.envs import PneumoActuatorEnv
+
+
+def test_gymnasium_check_env(env_id: str, strict_warnings: None) -> None:
+    env = gym.make(env_id)
+    check_env(env.unwrapped)
+    env.close()
+
+
+def test_gymnasium_check_env_options(strict_warnings: None) -> None:
+    env = PneumoActuatorEnv(
+        history=3,
+        privileged=True,
+        include_coil_resistance=True,
+        sensor_noise_std=0.01,
+        quantization_step=0.001,
+        randomization="training",
+    )
+    check_env(env, skip_render_check=True)
+
+
+def test_sb3_check_env(env_id: str, strict_warnings: None) -> None:
+    from stable_baselines3.common.env_checker import check_env as sb3_check_env
+
+    env = gym.make(env_id)
+    sb3_check_env(env, warn=True)
+    env.close()
+
+
+def test_unknown_kwarg_raises(env_id: str) -> None:
+    with pytest.raises(TypeError, match="not_an_option"):
+        gym.make(env_id, not_an_option=1)
+
+
+def test_make_forwards_kwargs() -> None:
+    env = gym.make("PneumoActuator-v0", history=2, action_mode="two_channel")
+    assert env.action_space.shape == (2,)
+    assert env.observation_space.shape == (3 + 2 + 2 + 2 * 2,)
+
+
+def test_params_from_yaml(tmp_path) -> None:
+    from pneumo_env.params import PlantParams
+
+    path = tmp_path / "plant.yaml"
+    PlantParams().replace(supply_pressure_pa=7.5e5).to_yaml(path)
+    env = gym.make("PneumoActuator-v0", params=str(path))
+    _, info = env.reset(seed=0)
+    assert info["episode_params"]["supply_pressure_pa"] == 7.5e5
+
+
+def test_make_vec_uses_native_vector_env() -> None:
+    from pneumo_env.envs.vector import PneumoActuatorVectorEnv
+
+    envs = gym.make_vec("PneumoDrivingCase-v0", num_envs=2)
+    assert isinstance(envs.unwrapped, PneumoActuatorVectorEnv)
+    assert envs.unwrapped.max_episode_steps == 90_000
+
+
+_NO_TORCH = """
+import sys
+import gymnasium as gym
+import pneumo_env
+env = gym.make("PneumoActuatorRandomized-v0")
+env.reset(seed=0)
+env.step(env.action_space.sample())
+vec = gym.make_vec("PneumoActuator-v0", num_envs=2)
+vec.reset(seed=0)
+bad = [m for m in ("torch", "stable_baselines3", "matplotlib") if m in sys.modules]
+assert not bad, bad
+"""
+
+
+def test_import_does_not_pull_torch() -> None:
+    subprocess.run([sys.executable, "-c", _NO_TORCH], check=True)
+
+
+def test_gymnasium_check_env_two_channel(strict_warnings: None) -> None:
+    check_env(PneumoActuatorEnv(action_mode="two_channel", history=1), skip_render_check=True)
+
+
+_HUMAN = """
+import matplotlib
+matplotlib.use("Agg")
+import numpy as np
+from pneumo_env.envs import PneumoActuatorEnv
+env = PneumoActuatorEnv(render_mode="human")
+env.reset(seed=0)
+for _ in range(30):
+    env.step(np.array([0.4], np.float32))
+env.render()
+env.close()
+"""
+
+
+def test_human_render_runs_headless() -> None:
+    subprocess.run([sys.executable, "-W", "ignore", "-c", _HUMAN], check=True)

@@ -1,0 +1,81 @@
+"""Reference generators and the shipped synthetic driving case."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from pneumo_env import references as R
+
+GENERATORS = [
+    R.Constant(0.3),
+    R.RandomSteps(),
+    R.Ramps(),
+    R.Sine(),
+    R.RandomWalk(),
+    R.DrivingCase(),
+    R.DrivingCase(random_start=True),
+    R.Mixture((R.Sine(), R.Ramps())),
+]
+
+
+@pytest.mark.parametrize("gen", GENERATORS, ids=lambda g: type(g).__name__)
+def test_generators_are_deterministic_and_bounded(gen) -> None:
+    a = gen.generate(np.random.default_rng(7), 1234, 0.02)
+    b = gen.generate(np.random.default_rng(7), 1234, 0.02)
+    assert a.dtype == np.float64 and a.shape == (1234,)
+    np.testing.assert_array_equal(a, b)
+    assert np.all((a >= 0.0) & (a <= 1.0))
+
+
+def test_random_generators_depend_on_seed() -> None:
+    for gen in (R.RandomSteps(), R.Ramps(), R.Sine(), R.RandomWalk()):
+        a = gen.generate(np.random.default_rng(1), 500, 0.02)
+        b = gen.generate(np.random.default_rng(2), 500, 0.02)
+        assert not np.array_equal(a, b)
+
+
+def test_random_steps_hold_times() -> None:
+    ref = R.RandomSteps(hold_range_s=(1.0, 1.0), zero_probability=0.0).generate(
+        np.random.default_rng(0), 500, 0.02
+    )
+    changes = np.flatnonzero(np.diff(ref)) + 1
+    np.testing.assert_array_equal(changes, np.arange(50, 500, 50))
+
+
+def test_shipped_driving_case_matches_the_generator() -> None:
+    t, r = R.load_profile(R.driving_case_path())
+    t2, r2 = R.synthesize_driving_case()
+    np.testing.assert_allclose(t, t2, atol=1e-9)
+    np.testing.assert_allclose(r, r2, atol=1e-9)
+    assert t[-1] == pytest.approx(1800.0)
+    assert R.driving_case_path().stat().st_size < 1_000_000
+
+
+def test_driving_case_has_the_thesis_features() -> None:
+    ref = R.DrivingCase().generate(np.random.default_rng(0), 90_000, 0.02)
+    assert ref[0] == 0.0
+    assert 0.2 < np.mean(ref == 0.0) < 0.6  # long stretches at zero
+    rate = np.diff(ref) / 0.02
+    assert rate.max() > 1.0 and rate.min() < -1.0  # rapid increases and decreases [stroke/s]
+    assert np.mean(np.abs(rate) < 1e-9) > 0.7  # mostly static levels
+
+
+def test_csv_profile(tmp_path) -> None:
+    path = tmp_path / "ref.csv"
+    path.write_text("time_s,reference\n0.0,0.0\n1.0,1.0\n")
+    ref = R.CsvProfile(str(path)).generate(np.random.default_rng(0), 100, 0.02)
+    np.testing.assert_allclose(ref[:51], np.linspace(0, 1, 51))
+    assert np.all(ref[51:] == 1.0)
+    path.write_text("time_s,level\n0.0,0.0\n")
+    with pytest.raises(ValueError, match="reference"):
+        R.CsvProfile(str(path))
+
+
+def test_make_reference() -> None:
+    assert isinstance(R.make_reference("sine"), R.Sine)
+    assert R.make_reference({"type": "constant", "level": 0.2}).level == 0.2
+    with pytest.raises(ValueError, match="valid"):
+        R.make_reference("square")
+    with pytest.raises(ValueError, match="level_range"):
+        R.RandomSteps(level_range=(0.9, 0.1))

@@ -1,0 +1,81 @@
+"""The batched vector env equals N single envs step for step, autoreset included."""
+
+from __future__ import annotations
+
+import pickle
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+from pneumo_env.envs.vector import PneumoActuatorVectorEnv
+
+
+@pytest.mark.parametrize("env_id", ["PneumoActuator-v0", "PneumoActuatorRandomized-v0"])
+def test_vector_equals_single_envs(env_id: str) -> None:
+    n, horizon, steps = 4, 9, 30
+    kwargs = {"sensor_noise_std": 0.01, "history": 2}
+    vec = gym.make_vec(env_id, num_envs=n, max_episode_steps=horizon, **kwargs)
+    singles = [gym.make(env_id, max_episode_steps=horizon, **kwargs) for _ in range(n)]
+    vobs, _ = vec.reset(seed=100)
+    sobs = np.array([env.reset(seed=100 + i)[0] for i, env in enumerate(singles)])
+    np.testing.assert_array_equal(vobs, sobs)
+    rng = np.random.default_rng(0)
+    done = np.zeros(n, bool)
+    saw_autoreset = False
+    for _ in range(steps):
+        actions = rng.uniform(-1, 1, (n, 1)).astype(np.float32)
+        vobs, vrew, vterm, vtrunc, vinfo = vec.step(actions)
+        for i, env in enumerate(singles):
+            if done[i]:  # NEXT_STEP autoreset: this step resets, reward 0
+                obs, _ = env.reset()
+                rew, term, trunc = 0.0, False, False
+                saw_autoreset = True
+            else:
+                obs, rew, term, trunc, info = env.step(actions[i])
+                assert vinfo["state"]["piston_position_m"][i] == info["state"]["piston_position_m"]
+                assert vinfo["openings"]["supply"][i] == info["openings"]["supply"]
+            np.testing.assert_array_equal(vobs[i], obs)
+            assert vrew[i] == rew and vterm[i] == term and vtrunc[i] == trunc
+            done[i] = term or trunc
+    assert saw_autoreset
+
+
+def test_vector_spaces_and_pickle() -> None:
+    vec = PneumoActuatorVectorEnv(3, max_episode_steps=20, action_mode="two_channel")
+    assert vec.action_space.shape == (3, 2)
+    obs, info = vec.reset(seed=[1, 2, 3])
+    assert vec.observation_space.contains(obs)
+    assert info["episode_params"]["supply_pressure_pa"].shape == (3,)
+    vec.step(vec.action_space.sample())
+    twin = pickle.loads(pickle.dumps(vec))
+    a = np.full((3, 2), 0.4, np.float32)
+    np.testing.assert_array_equal(vec.step(a)[0], twin.step(a)[0])
+
+
+def test_vector_bad_arguments() -> None:
+    with pytest.raises(ValueError, match="num_envs"):
+        PneumoActuatorVectorEnv(0)
+    with pytest.raises(TypeError, match="bogus"):
+        PneumoActuatorVectorEnv(2, bogus=1)
+    with pytest.raises(ValueError, match="NaN"):
+        vec = PneumoActuatorVectorEnv(2)
+        vec.reset(seed=0)
+        vec.step(np.array([[0.1], [np.nan]], np.float32))
+
+
+def test_native_vector_equals_gymnasium_sync_vector() -> None:
+    n, horizon = 3, 6
+    native = gym.make_vec("PneumoActuatorRandomized-v0", num_envs=n, max_episode_steps=horizon)
+    sync = gym.make_vec(
+        "PneumoActuatorRandomized-v0",
+        num_envs=n,
+        vectorization_mode="sync",
+        max_episode_steps=horizon,
+    )
+    np.testing.assert_array_equal(native.reset(seed=7)[0], sync.reset(seed=7)[0])
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        a = rng.uniform(-1.5, 1.5, (n, 1)).astype(np.float32)
+        for x, y in zip(native.step(a)[:4], sync.step(a)[:4], strict=True):
+            np.testing.assert_array_equal(x, y)
