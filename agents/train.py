@@ -1,0 +1,291 @@
+"""Train a PPO or SAC agent on a pneumo-env ID from a YAML config. Read top to bottom.
+
+Usage::
+
+    python -m agents.train --config configs/agents/ppo_randomized.yaml
+    python -m agents.train --config configs/agents/sac_randomized.yaml --set seed=3
+
+Everything a run needs is in its config (``TrainConfig`` below, one docstring per field);
+``--set key=value`` overrides any top-level field (values parsed as YAML). Outputs go under
+``runs/<name>/``: ``model.zip`` (final), ``best_model.zip`` (best held-out evaluation),
+``vecnormalize.pkl`` (if observations are normalised), ``config.yaml`` (the resolved config,
+with package versions), ``learning_curve.csv`` and ``.png`` (held-out evaluations),
+``checkpoints/`` and ``tb/`` (TensorBoard).
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+ALGOS = ("ppo", "sac")
+
+
+@dataclass
+class TrainConfig:
+    """One training run."""
+
+    name: str = "ppo_randomized"
+    """Run name: outputs go to ``<out_dir>/<name>/``."""
+    algo: str = "ppo"
+    """``"ppo"`` or ``"sac"`` (stable-baselines3)."""
+    env_id: str = "PneumoActuatorRandomized-v0"
+    """Registered env ID to train on."""
+    env_kwargs: dict[str, Any] = field(default_factory=dict)
+    """Keyword arguments forwarded to ``gymnasium.make``."""
+    n_envs: int = 4
+    """Parallel training envs (SB3 DummyVecEnv)."""
+    total_timesteps: int = 200_000
+    """Environment steps to train for (all envs together)."""
+    seed: int = 0
+    """Seed of the agent, the training envs (seed, seed+1, ...) and torch."""
+    normalize_obs: bool = False
+    """Wrap the training envs in VecNormalize (observations only)."""
+    eval_env_id: str = "PneumoActuatorRandomized-v0"
+    """Env ID of the periodic held-out evaluation."""
+    eval_env_kwargs: dict[str, Any] = field(default_factory=dict)
+    """Keyword arguments of the evaluation env."""
+    eval_seeds: list[int] = field(default_factory=lambda: [10_000, 10_001, 10_002, 10_003, 10_004])
+    """Held-out seeds: one deterministic evaluation episode each (never used in training)."""
+    eval_every: int = 20_000
+    """Evaluate every this many environment steps."""
+    checkpoint_every: int = 50_000
+    """Save a checkpoint every this many environment steps (0: never)."""
+    algo_kwargs: dict[str, Any] = field(default_factory=dict)
+    """Hyperparameters passed to the SB3 algorithm (learning_rate, n_steps, gamma, ...)."""
+    policy_kwargs: dict[str, Any] = field(default_factory=dict)
+    """``policy_kwargs`` of the SB3 policy (e.g. ``net_arch``)."""
+    out_dir: str = "runs"
+    """Parent folder of the run folder."""
+    progress_bar: bool = True
+    """Show SB3's progress bar."""
+
+    def __post_init__(self) -> None:
+        if self.algo not in ALGOS:
+            raise ValueError(f"TrainConfig.algo={self.algo!r} must be one of {ALGOS}")
+        for name in ("n_envs", "total_timesteps", "eval_every"):
+            value = getattr(self, name)
+            if not isinstance(value, int) or value < 1:
+                raise ValueError(f"TrainConfig.{name}={value!r} must be an int >= 1")
+        if not self.eval_seeds:
+            raise ValueError("TrainConfig.eval_seeds must not be empty")
+
+    @classmethod
+    def from_yaml(cls, path: str | Path, overrides: list[str] | None = None) -> TrainConfig:
+        data = yaml.safe_load(Path(path).read_text()) or {}
+        for item in overrides or []:
+            key, sep, value = item.partition("=")
+            if not sep:
+                raise ValueError(f"--set expects key=value, got {item!r}")
+            data[key] = yaml.safe_load(value)
+        valid = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(data) - valid)
+        if unknown:
+            raise ValueError(
+                f"TrainConfig has no field {unknown[0]!r}; valid fields: {sorted(valid)}"
+            )
+        return cls(**data)
+
+
+def make_env(env_id: str, env_kwargs: dict[str, Any]):
+    import gymnasium as gym
+
+    import pneumo_env  # noqa: F401  (registers the IDs)
+
+    return gym.make(env_id, **env_kwargs)
+
+
+def evaluate(model, cfg: TrainConfig, vecnorm=None) -> dict[str, float]:
+    """One deterministic episode per held-out seed: return, mean |error|, openings."""
+    returns, errors, openings = [], [], []
+    for seed in cfg.eval_seeds:
+        env = make_env(cfg.eval_env_id, cfg.eval_env_kwargs)
+        obs, _ = env.reset(seed=seed)
+        done, ret, err, n_open, steps = False, 0.0, 0.0, 0, 0
+        while not done:
+            o = vecnorm.normalize_obs(obs) if vecnorm is not None else obs
+            action, _ = model.predict(o, deterministic=True)
+            obs, reward, terminated, truncated, info = env.step(action)
+            ret += reward
+            err += abs(info["reward_terms"]["tracking_error"])
+            n_open += info["openings"]["supply"] + info["openings"]["exhaust"]
+            steps += 1
+            done = terminated or truncated
+        env.close()
+        returns.append(ret)
+        errors.append(err / max(steps, 1))
+        openings.append(n_open)
+    return {
+        "return_mean": float(np.mean(returns)),
+        "return_std": float(np.std(returns)),
+        "error_weighted_mean": float(np.mean(errors)),
+        "openings_mean": float(np.mean(openings)),
+    }
+
+
+def plot_learning_curve(
+    rows: list[dict[str, float]], path: Path, title: str, baselines: dict[str, float] | None = None
+) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    steps = [r["timesteps"] for r in rows]
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.errorbar(
+        steps,
+        [r["return_mean"] for r in rows],
+        yerr=[r["return_std"] for r in rows],
+        marker="o",
+        capsize=3,
+        label="agent (held-out seeds)",
+    )
+    for i, (name, level) in enumerate((baselines or {}).items()):
+        ax.axhline(level, ls="--", color=f"C{i + 1}", label=name)
+    ax.set_xlabel("environment steps")
+    ax.set_ylabel("episode return")
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def train(cfg: TrainConfig) -> Path:
+    """Run one training; returns the run folder."""
+    import stable_baselines3
+    import torch
+    from stable_baselines3 import PPO, SAC
+    from stable_baselines3.common.callbacks import BaseCallback
+    from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    import pneumo_env  # noqa: F401
+
+    run_dir = Path(cfg.out_dir) / cfg.name
+    (run_dir / "checkpoints").mkdir(parents=True, exist_ok=True)
+    torch.manual_seed(cfg.seed)
+    torch.set_num_threads(1)  # reproducible and fair on a 2-core machine
+
+    # --- environments: training envs seeded seed, seed+1, ...; evaluation on held-out seeds
+    venv = make_vec_env(
+        cfg.env_id,
+        n_envs=cfg.n_envs,
+        seed=cfg.seed,
+        vec_env_cls=DummyVecEnv,
+        env_kwargs=cfg.env_kwargs,
+    )
+    if cfg.normalize_obs:
+        venv = VecNormalize(venv, norm_obs=True, norm_reward=False)
+
+    # --- the agent
+    algo_cls = {"ppo": PPO, "sac": SAC}[cfg.algo]
+    model = algo_cls(
+        "MlpPolicy",
+        venv,
+        seed=cfg.seed,
+        device="cpu",
+        verbose=0,
+        tensorboard_log=str(run_dir / "tb"),
+        policy_kwargs=cfg.policy_kwargs or None,
+        **cfg.algo_kwargs,
+    )
+
+    # --- periodic held-out evaluation, best model and checkpoints
+    rows: list[dict[str, float]] = []
+
+    class EvalAndCheckpoint(BaseCallback):
+        def __init__(self) -> None:
+            super().__init__()
+            self.next_eval = cfg.eval_every
+            self.next_ckpt = cfg.checkpoint_every or None
+            self.best = -np.inf
+            self.t0 = time.perf_counter()
+
+        def _on_step(self) -> bool:
+            if self.num_timesteps >= self.next_eval:
+                self.next_eval += cfg.eval_every
+                self._evaluate()
+            if self.next_ckpt and self.num_timesteps >= self.next_ckpt:
+                self.next_ckpt += cfg.checkpoint_every
+                self.model.save(run_dir / "checkpoints" / f"step_{self.num_timesteps}")
+            return True
+
+        def _evaluate(self) -> None:
+            vecnorm = venv if cfg.normalize_obs else None
+            res = evaluate(self.model, cfg, vecnorm)
+            res.update(timesteps=self.num_timesteps, wall_s=round(time.perf_counter() - self.t0, 1))
+            rows.append(res)
+            for key, value in res.items():
+                self.logger.record(f"eval/{key}", value)
+            if res["return_mean"] > self.best:
+                self.best = res["return_mean"]
+                self.model.save(run_dir / "best_model")
+
+    callback = EvalAndCheckpoint()
+    t0 = time.perf_counter()
+    model.learn(
+        total_timesteps=cfg.total_timesteps, callback=callback, progress_bar=cfg.progress_bar
+    )
+    if not rows or rows[-1]["timesteps"] != model.num_timesteps:
+        callback._evaluate()
+    wall = time.perf_counter() - t0
+
+    # --- outputs
+    model.save(run_dir / "model")
+    if cfg.normalize_obs:
+        venv.save(str(run_dir / "vecnormalize.pkl"))
+    keys = [
+        "timesteps",
+        "wall_s",
+        "return_mean",
+        "return_std",
+        "error_weighted_mean",
+        "openings_mean",
+    ]
+    lines = [",".join(keys)] + [",".join(str(r[k]) for k in keys) for r in rows]
+    (run_dir / "learning_curve.csv").write_text("\n".join(lines) + "\n")
+    plot_learning_curve(rows, run_dir / "learning_curve.png", f"{cfg.algo.upper()} on {cfg.env_id}")
+    resolved = dataclasses.asdict(cfg)
+    resolved["_provenance"] = {
+        "train_wall_s": round(wall, 1),
+        "num_timesteps": int(model.num_timesteps),
+        "stable_baselines3": str(stable_baselines3.__version__),
+        "torch": str(torch.__version__),
+        "numpy": str(np.__version__),
+    }
+    (run_dir / "config.yaml").write_text(yaml.safe_dump(resolved, sort_keys=False))
+    (run_dir / "final_eval.json").write_text(json.dumps(rows[-1], indent=2))
+    venv.close()
+    return run_dir
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--config", required=True, type=Path, help="YAML file of TrainConfig")
+    parser.add_argument(
+        "--set",
+        nargs="*",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override top-level config fields (YAML values)",
+    )
+    args = parser.parse_args(argv)
+    cfg = TrainConfig.from_yaml(args.config, args.set)
+    run_dir = train(cfg)
+    print(f"run written to {run_dir}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
