@@ -70,7 +70,7 @@ def reward_terms(
     e = error * error if weights.squared_error else abs(error)
     return {
         "tracking_error": weights.error_weight * e,
-        "valve_openings": weights.opening_weight * float(openings_total),
+        "valve_openings": weights.opening_weight * openings_total,
         "duty": weights.duty_weight * duty_magnitude,
     }
 

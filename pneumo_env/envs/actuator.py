@@ -9,13 +9,20 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from pneumo_env.envs import rendering
+from pneumo_env.envs.info import StepInfo
+from pneumo_env.envs.observation import (
+    observation_bounds,
+    privileged_constants,
+    privileged_observation,
+)
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
 from pneumo_env.physics.integrator import N_TRACE_COLS, step_period
 from pneumo_env.plant import PlantError, rest_state
 from pneumo_env.randomization import episode_summary, make_randomization
 from pneumo_env.references import make_reference
-from pneumo_env.reward import REWARD_TERMS, RewardWeights, reward_terms, total_reward
+from pneumo_env.reward import RewardWeights, reward_terms
 
 ACTION_MODES = ("signed", "two_channel")
 RESISTANCE_MEASUREMENT_STD = 0.01
@@ -108,7 +115,9 @@ class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
     ``state`` (dict by :data:`~pneumo_env.physics.layout.STATE_NAMES`, SI units),
     ``openings`` (``{"supply", "exhaust"}`` this step), ``reward_terms``, ``duties``,
     ``episode_params`` (coil temperatures and resistances, diodes, supply pressure, friction,
-    sensor noise of this episode), ``time_s``.
+    sensor noise of this episode), ``time_s``. The info is a
+    :class:`~pneumo_env.envs.info.StepInfo`, a ``dict`` whose deep copy (SB3 deep-copies every
+    step's info) costs a few µs instead of ~40.
 
     ## Arguments
 
@@ -192,7 +201,9 @@ class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
         else:
             self.action_space = spaces.Box(0.0, 1.0, (2,), np.float32)
         self._stroke = self.base_params.cylinder.stroke_m
-        low, high = self._observation_bounds()
+        low, high = observation_bounds(
+            self.action_space, self.include_coil_resistance, self.history, self.privileged
+        )
         self.observation_space = spaces.Box(low, high, dtype=np.float32)
         self._obs_low, self._obs_high = low.astype(np.float64), high.astype(np.float64)
 
@@ -203,21 +214,10 @@ class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
         self._state: np.ndarray | None = None
         self._figure: Any = None
         self._history_log: list[tuple[float, ...]] = []
-
-    # ------------------------------------------------------------------ spaces
-    def _observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
-        alo, ahi = list(self.action_space.low), list(self.action_space.high)
-        low = [-0.25, 0.0, -1.25, *alo]
-        high = [1.25, 1.0, 1.25, *ahi]
-        if self.include_coil_resistance:
-            low += [0.0, 0.0]
-            high += [3.0, 3.0]
-        low += [-0.25] * self.history + alo * self.history
-        high += [1.25] * self.history + ahi * self.history
-        if self.privileged:
-            low += [-0.5, -0.1, -1.0, -0.5, -0.5, -1.0, -1.0]
-            high += [1.5, 1.1, 1.0, 1.5, 1.5, 2.0, 2.0]
-        return np.array(low, np.float32), np.array(high, np.float32)
+        self._obs_bounds = list(zip(low.tolist(), high.tolist(), strict=True))
+        self._action_shape = self.action_space.shape
+        self._period = self.base_params.period_s
+        self._privileged = privileged_constants(self.base_params)
 
     # ------------------------------------------------------------------- reset
     def reset(
@@ -247,6 +247,8 @@ class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
                 rng, self.episode_steps + 1, self.base_params.period_s
             )
         self._reference = np.clip(ref, 0.0, 1.0)
+        self._reference_list = self._reference.tolist()
+        self._last_ref_index = len(self._reference_list) - 1
         self._state = rest_state(self.params, x0 * self._stroke)
         b, e = self.base_params, self.params
         true_ratio = np.array([
@@ -258,51 +260,30 @@ class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
         self._episode_params = episode_summary(self.params, self._noise_std)
         self._k = 0
         self._prev_action = (0.0,) * self.action_space.shape[0]
-        self._measured = self._measure()
+        self._measured = self._measure(self._state.item(L.X_CYL) / self._stroke)
         self._pos_hist = np.full(self.history, self._measured)
         self._act_hist = np.zeros((self.history, self.action_space.shape[0]))
         self._counts[:] = 0
         self._history_log = []
-        self._log(0.0, 0.0)
-        return self._get_obs(), self._get_info(dict.fromkeys(REWARD_TERMS, 0.0), (0.0, 0.0))
+        state = self._state.tolist()
+        self._log(state, 0.0, 0.0)
+        terms = {"tracking_error": 0.0, "valve_openings": 0.0, "duty": 0.0}
+        return self._get_obs(state), self._get_info(state, terms, 0.0, 0.0)
 
     # -------------------------------------------------------------------- step
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         if self._state is None:
             raise RuntimeError("call reset() before step()")
         act, ds, de = self._duties(action)
-        self._counts[:] = 0
-        status = step_period(
-            self._state, self._p, ds, de, self._counts, self._no_trace, self._ntrace
-        )
+        counts = self._counts
+        counts[0] = 0
+        counts[1] = 0
+        status = step_period(self._state, self._p, ds, de, counts, self._no_trace, self._ntrace)
         if status < 0:
             raise PlantError(
                 f"integrator failed with status {-status} at step {self._k} "
                 f"(duties {ds}, {de}); state={self._state.tolist()}"
             )
-        obs, reward, terms = self._finish_step(act, ds, de, self._counts)
-        if self.render_mode == "human" and self._k % 25 == 0:
-            self.render()
-        return obs, reward, False, False, self._get_info(terms, (ds, de))
-
-    def _duties(self, action: Any) -> tuple[tuple[float, ...], float, float]:
-        """Clipped action and the (supply, exhaust) duties it commands."""
-        act = np.asarray(action, dtype=np.float64).reshape(-1)
-        if act.shape != self.action_space.shape:
-            raise ValueError(f"action shape {act.shape} != {self.action_space.shape}")
-        values = act.tolist()
-        if any(v != v for v in values):  # NaN
-            raise ValueError(f"action={action!r} contains NaN")
-        if self.action_mode == "signed":
-            u = min(max(values[0], -1.0), 1.0)
-            return (u,), max(u, 0.0), max(-u, 0.0)
-        ds, de = min(max(values[0], 0.0), 1.0), min(max(values[1], 0.0), 1.0)
-        return (ds, de), ds, de
-
-    def _finish_step(
-        self, act: tuple[float, ...], ds: float, de: float, counts: np.ndarray
-    ) -> tuple[np.ndarray, float, dict[str, float]]:
-        """Everything after the physics: bookkeeping, measurement, observation and reward."""
         self._k += 1
         if self.history:
             self._pos_hist[1:] = self._pos_hist[:-1]
@@ -310,25 +291,54 @@ class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
             self._act_hist[1:] = self._act_hist[:-1]
             self._act_hist[0] = self._prev_action
         self._prev_action = act
-        self._measured = self._measure()
-        error = self._ref_now() - float(self._state[L.X_CYL]) / self._stroke
-        terms = reward_terms(self.weights, error, int(counts[0] + counts[1]), ds + de)
-        self._log(ds, de)
-        return self._get_obs(), total_reward(terms), terms
+        state = self._state.tolist()
+        position = state[L.X_CYL] / self._stroke
+        self._measured = self._measure(position)
+        error = self._reference_list[min(self._k, self._last_ref_index)] - position
+        n_open = counts.item(0) + counts.item(1)
+        terms = reward_terms(self.weights, error, n_open, ds + de)
+        reward = -(terms["tracking_error"] + terms["valve_openings"] + terms["duty"])
+        self._log(state, ds, de)
+        if self.render_mode == "human" and self._k % 25 == 0:
+            self.render()
+        return self._get_obs(state), reward, False, False, self._get_info(state, terms, ds, de)
+
+    def _duties(self, action: Any) -> tuple[tuple[float, ...], float, float]:
+        """Clipped action and the (supply, exhaust) duties it commands."""
+        if type(action) is np.ndarray and action.shape == self._action_shape:
+            values = action.tolist()  # float32 -> float is exact, as float64 would be
+        else:
+            act = np.asarray(action, dtype=np.float64).reshape(-1)
+            if act.shape != self._action_shape:
+                raise ValueError(f"action shape {act.shape} != {self._action_shape}")
+            values = act.tolist()
+        if self.action_mode == "signed":
+            u = values[0]
+            if u != u:
+                raise ValueError(f"action={action!r} contains NaN")
+            u = -1.0 if u < -1.0 else (1.0 if u > 1.0 else float(u))
+            return (u,), (u if u > 0.0 else 0.0), (-u if u < 0.0 else 0.0)
+        ds, de = values
+        if ds != ds or de != de:
+            raise ValueError(f"action={action!r} contains NaN")
+        ds = 0.0 if ds < 0.0 else (1.0 if ds > 1.0 else float(ds))
+        de = 0.0 if de < 0.0 else (1.0 if de > 1.0 else float(de))
+        return (ds, de), ds, de
 
     # ---------------------------------------------------------- observation
     def _ref_now(self) -> float:
-        return float(self._reference[min(self._k, len(self._reference) - 1)])
+        return self._reference_list[min(self._k, self._last_ref_index)]
 
-    def _measure(self) -> float:
-        x = float(self._state[L.X_CYL]) / self._stroke
+    def _measure(self, position: float) -> float:
+        """The sensor reading of the true ``position`` [fraction of stroke]."""
+        x = position
         if self._noise_std > 0.0:
             x += self._noise_std * self.np_random.standard_normal()
         if self.quantization_step > 0.0:
             x = self.quantization_step * round(x / self.quantization_step)
         return float(x)
 
-    def _get_obs(self) -> np.ndarray:
+    def _get_obs(self, state: list[float]) -> np.ndarray:
         ref = self._ref_now()
         values = [self._measured, ref, ref - self._measured, *self._prev_action]
         if self.include_coil_resistance:
@@ -336,99 +346,47 @@ class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
         if self.history:
             values += self._pos_hist.tolist() + self._act_hist.ravel().tolist()
         if self.privileged:
-            values += self._privileged().tolist()
-        obs = np.array(values)
-        return np.minimum(np.maximum(obs, self._obs_low), self._obs_high).astype(np.float32)
+            values += privileged_observation(state, self._privileged)
+        if len(values) > 64:  # long histories: numpy wins
+            obs = np.array(values)
+            return np.minimum(np.maximum(obs, self._obs_low), self._obs_high).astype(np.float32)
+        clipped = [lo if v < lo else (hi if v > hi else v) for v, (lo, hi) in zip(
+            values, self._obs_bounds, strict=False
+        )]  # fmt: skip
+        return np.array(clipped, np.float32)
 
-    def _privileged(self) -> np.ndarray:
-        y, b = self._state, self.base_params
-        p_atm = b.atmospheric_pressure_pa
-        i_sup = b.pwm_voltage_v / b.supply.coil_resistance_ohm
-        i_exh = b.pwm_voltage_v / b.exhaust.coil_resistance_ohm
-        return np.array(
-            [
-                (y[L.P_CYL] - p_atm) / (b.supply_pressure_pa - p_atm),
-                y[L.X_CYL] / b.cylinder.stroke_m,
-                y[L.V_CYL] * b.period_s / b.cylinder.stroke_m,
-                y[L.X_SUP] / b.supply.stroke_m,
-                y[L.X_EXH] / b.exhaust.stroke_m,
-                y[L.I_SUP] / i_sup,
-                y[L.I_EXH] / i_exh,
-            ]
-        )
-
-    def _get_info(self, terms: dict[str, float], duties: tuple[float, float]) -> dict[str, Any]:
-        return {
-            "state": dict(zip(L.STATE_NAMES, self._state.tolist(), strict=True)),
-            "openings": {"supply": int(self._counts[0]), "exhaust": int(self._counts[1])},
-            "reward_terms": dict(terms),
-            "duties": {"supply": duties[0], "exhaust": duties[1]},
-            "episode_params": dict(self._episode_params),
-            "time_s": self._k * self.base_params.period_s,
-        }
+    def _get_info(
+        self, state: list[float], terms: dict[str, float], ds: float, de: float
+    ) -> dict[str, Any]:
+        """The info dict (a :class:`~pneumo_env.envs.info.StepInfo`: cheap to deep-copy)."""
+        c_sup, c_exh = self._counts.tolist()
+        return StepInfo({
+            "state": dict(zip(L.STATE_NAMES, state, strict=False)),  # a test keeps them in step
+            "openings": {"supply": c_sup, "exhaust": c_exh},
+            "reward_terms": terms,
+            "duties": {"supply": ds, "exhaust": de},
+            "episode_params": self._episode_params.copy(),
+            "time_s": self._k * self._period,
+        })  # fmt: skip
 
     # --------------------------------------------------------------- render
-    def _log(self, ds: float, de: float) -> None:
+    def _log(self, state: list[float], ds: float, de: float) -> None:
         if self.render_mode is not None:
-            t, y = self._k * self.base_params.period_s, self._state
-            row = (t, self._ref_now(), y[L.X_CYL] / self._stroke, ds, de, y[L.P_CYL] / 1e5)
-            self._history_log.append(row)
+            t, x = self._k * self._period, state[L.X_CYL] / self._stroke
+            self._history_log.append((t, self._ref_now(), x, ds, de, state[L.P_CYL] / 1e5))
 
     def render(self) -> np.ndarray | None:
         """Reference, position, duties and pressure over the episode so far."""
         if self.render_mode is None:
             gym.logger.warn("render() called without a render_mode; pass render_mode=...")
             return None
-        log = np.array(self._history_log).reshape(-1, 6)
+        log = np.array(self._history_log).reshape(-1, len(rendering.LOG_COLUMNS))
         if self.render_mode == "rgb_array":
-            return _draw_rgb(log)
-        self._figure = _draw_human(log, self._figure)
+            return rendering.draw_rgb(log)
+        self._figure = rendering.draw_human(log, self._figure)
         return None
 
     def close(self) -> None:
         if self._figure is not None:
-            import matplotlib.pyplot as plt
-
-            plt.close(self._figure)
+            rendering.close_figure(self._figure)
             self._figure = None
-
-
-def _plot(fig: Any, log: np.ndarray) -> None:
-    """Plot a (n, 6) log [t, reference, position, supply duty, exhaust duty, pressure bar]."""
-    t = log[:, 0]
-    ax1, ax2, ax3 = fig.subplots(3, 1, sharex=True)
-    ax1.plot(t, log[:, 1], "k--", label="reference")
-    ax1.plot(t, log[:, 2], "b", label="position")
-    ax1.set_ylabel("stroke [-]")
-    ax1.legend(loc="upper right", fontsize=7)
-    ax2.step(t, log[:, 3], "g", where="post", label="supply duty")
-    ax2.step(t, -log[:, 4], "r", where="post", label="−exhaust duty")
-    ax2.set_ylabel("duty [-]")
-    ax2.legend(loc="upper right", fontsize=7)
-    ax3.plot(t, log[:, 5], "m")
-    ax3.set_ylabel("pressure [bar]")
-    ax3.set_xlabel("time [s]")
-
-
-def _draw_rgb(log: np.ndarray) -> np.ndarray:
-    """Off-screen figure as an RGB uint8 array (no pyplot, no window)."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    fig = Figure(figsize=(6.4, 4.8), dpi=80)
-    canvas = FigureCanvasAgg(fig)
-    _plot(fig, log)
-    canvas.draw()
-    return np.asarray(canvas.buffer_rgba())[..., :3].copy()
-
-
-def _draw_human(log: np.ndarray, fig: Any) -> Any:
-    """Redraw into the interactive pyplot figure ``fig`` (opened if None or closed)."""
-    import matplotlib.pyplot as plt
-
-    if fig is None or not plt.fignum_exists(fig.number):
-        fig = plt.figure(figsize=(6.4, 4.8), dpi=80)
-    fig.clear()
-    _plot(fig, log)
-    plt.pause(0.001)
-    return fig

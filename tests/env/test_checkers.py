@@ -105,3 +105,34 @@ env.close()
 
 def test_human_render_runs_headless() -> None:
     subprocess.run([sys.executable, "-W", "ignore", "-c", _HUMAN], check=True)
+
+
+_FOOTPRINT = """
+import resource
+import sys
+import gymnasium as gym
+import numpy as np
+import pneumo_env
+env = gym.make("PneumoActuator-v0")
+env.reset(seed=0)
+rng = np.random.default_rng(0)
+for _ in range(2000):
+    _, _, terminated, truncated, _ = env.step(rng.uniform(-1, 1, 1).astype(np.float32))
+    if terminated or truncated:
+        env.reset()
+bad = [m for m in ("torch", "stable_baselines3", "matplotlib") if m in sys.modules]
+assert not bad, bad
+# ru_maxrss of a child started by a big parent (pytest) carries the parent's RSS at fork
+# across exec; VmHWM is this process image's own peak. From a shell, both agree.
+status = open("/proc/self/status").read()
+peak_kib = int(status.split("VmHWM:")[1].split()[0])
+peak_mb = peak_kib / 1024
+assert peak_mb < 250, f"peak RSS {peak_mb:.0f} MB"
+maxrss_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+print(f"peak RSS {peak_mb:.0f} MB (ru_maxrss {maxrss_mb:.0f} MB)")
+"""
+
+
+@pytest.mark.skipif(sys.platform != "linux", reason="reads /proc/self/status")
+def test_one_env_for_2000_steps_stays_under_250_mb() -> None:
+    subprocess.run([sys.executable, "-c", _FOOTPRINT], check=True)

@@ -79,3 +79,75 @@ def test_native_vector_equals_gymnasium_sync_vector() -> None:
         a = rng.uniform(-1.5, 1.5, (n, 1)).astype(np.float32)
         for x, y in zip(native.step(a)[:4], sync.step(a)[:4], strict=True):
             np.testing.assert_array_equal(x, y)
+
+
+def _sync_and_native(env_id: str, n: int, horizon: int, **kwargs: object) -> tuple:
+    native = gym.make_vec(env_id, num_envs=n, max_episode_steps=horizon, **kwargs)
+    sync = gym.make_vec(
+        env_id, num_envs=n, vectorization_mode="sync", max_episode_steps=horizon, **kwargs
+    )
+    return native, sync
+
+
+def _assert_same_info(a: dict, b: dict) -> None:
+    assert set(a) == set(b)
+    for key, value in a.items():
+        if isinstance(value, dict):
+            _assert_same_info(value, b[key])
+        else:
+            assert np.asarray(value).dtype == np.asarray(b[key]).dtype, key
+            np.testing.assert_array_equal(value, b[key], err_msg=key)
+
+
+@pytest.mark.parametrize(
+    ("env_id", "kwargs"),
+    [
+        ("PneumoActuator-v0", {}),
+        (
+            "PneumoActuatorRandomized-v0",
+            {
+                "history": 3,
+                "privileged": True,
+                "include_coil_resistance": True,
+                "sensor_noise_std": 0.02,
+                "quantization_step": 0.002,
+            },
+        ),
+        ("PneumoActuatorRandomized-v0", {"action_mode": "two_channel", "history": 1}),
+    ],
+)
+def test_native_info_and_options_equal_sync_vector(env_id: str, kwargs: dict) -> None:
+    """Every observation option, and the info in Gymnasium's vector convention (with masks)."""
+    n, horizon = 3, 5
+    native, sync = _sync_and_native(env_id, n, horizon, **kwargs)
+    (o1, i1), (o2, i2) = native.reset(seed=21), sync.reset(seed=21)
+    np.testing.assert_array_equal(o1, o2)
+    _assert_same_info(i1, i2)
+    rng = np.random.default_rng(4)
+    shape = native.action_space.shape
+    for _ in range(13):
+        a = rng.uniform(-1.5, 1.5, shape).astype(np.float32)
+        r1, r2 = native.step(a), sync.step(a)
+        for x, y in zip(r1[:4], r2[:4], strict=True):
+            np.testing.assert_array_equal(x, y)
+        _assert_same_info(r1[4], r2[4])
+
+
+def test_nan_action_of_a_resetting_sub_env_is_ignored() -> None:
+    vec = PneumoActuatorVectorEnv(2, max_episode_steps=1)
+    vec.reset(seed=0)
+    _, _, _, truncated, _ = vec.step(np.zeros((2, 1), np.float32))
+    assert truncated.all()
+    obs, reward, *_ = vec.step(np.full((2, 1), np.nan, np.float32))  # both autoreset
+    assert np.all(reward == 0.0) and np.all(np.isfinite(obs))
+
+
+def test_vector_render_rgb_array() -> None:
+    vec = PneumoActuatorVectorEnv(2, max_episode_steps=50, render_mode="rgb_array")
+    vec.reset(seed=0)
+    for _ in range(5):
+        vec.step(np.full((2, 1), 0.5, np.float32))
+    frames = vec.render()
+    assert len(frames) == 2 and frames[0].ndim == 3 and frames[0].dtype == np.uint8
+    assert len(vec.envs[0]._history_log) == 6
+    vec.close()
