@@ -1,0 +1,140 @@
+"""What every classic controller shares: SB3's ``predict`` over single or batched observations.
+
+A controller sees only the env's observation (``PneumoActuatorEnv`` signed action mode):
+
+=====  ==========================================  =========================
+index  entry                                       unit
+=====  ==========================================  =========================
+0      measured piston position ``y``              fraction of stroke
+1      reference ``r``                             fraction of stroke
+2      error ``e = r − y``                         fraction of stroke
+3      previous action (signed duty, (6.1)-(6.2))  −1 … 1
+4, 5   supply, exhaust coil resistance / R_0       − (``include_coil_resistance``)
+=====  ==========================================  =========================
+
+The output is the signed duty ``u`` of (6.1)-(6.2): ``u > 0`` drives the supply valve,
+``u < 0`` the exhaust valve. Controllers run once per PWM period (T_S = 20 ms).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+from typing import Any, ClassVar
+
+import numpy as np
+
+OBS_POSITION = 0
+OBS_REFERENCE = 1
+OBS_ERROR = 2
+OBS_PREVIOUS_ACTION = 3
+OBS_SUPPLY_RESISTANCE = 4
+OBS_EXHAUST_RESISTANCE = 5
+SAMPLE_TIME_S = 0.02
+"""T_S of (6.4): one PWM period at 50 Hz."""
+
+
+def check_field(owner: str, name: str, value: float, lo: float, hi: float) -> None:
+    """Raise ValueError naming ``owner.name``, its value and the allowed range."""
+    if not isinstance(value, (int, float)) or isinstance(value, bool) or not lo <= value <= hi:
+        raise ValueError(f"{owner}.{name}={value!r} is outside the allowed range [{lo}, {hi}]")
+
+
+def clip_duty(u: float) -> float:
+    """Saturate a signed duty to [−1, 1]."""
+    return -1.0 if u < -1.0 else (1.0 if u > 1.0 else u)
+
+
+def config_from_dict(cls: type, data: dict[str, Any]) -> Any:
+    """A (nested) frozen config dataclass from a mapping; unknown keys raise ValueError."""
+    fields = {f.name: f for f in dataclasses.fields(cls)}
+    unknown = set(data) - set(fields)
+    if unknown:
+        raise ValueError(
+            f"{cls.__name__} has no field(s) {sorted(unknown)}; valid: {sorted(fields)}"
+        )
+    kwargs = {}
+    for key, value in data.items():
+        f = fields[key]
+        default = f.default
+        if f.default_factory is not dataclasses.MISSING:
+            default = f.default_factory()
+        if dataclasses.is_dataclass(default) and isinstance(value, dict):
+            value = config_from_dict(type(default), value)
+        elif isinstance(value, list):
+            value = tuple(value)
+        kwargs[key] = value
+    return cls(**kwargs)
+
+
+def load_yaml(path: str | Path) -> dict[str, Any]:
+    import yaml
+
+    with open(path) as fh:
+        data = yaml.safe_load(fh) or {}
+    if not isinstance(data, dict):
+        raise ValueError(f"{path}: expected a mapping, got {type(data).__name__}")
+    return data
+
+
+class ClassicController:
+    """Base class: per-environment memory, ``reset`` and SB3's ``predict``.
+
+    Subclasses implement :meth:`_new_memory` (a fresh per-environment memory object) and
+    :meth:`_act` (one PWM period's signed duty from one observation row).
+    """
+
+    name: ClassVar[str] = "classic"
+    env_kwargs: ClassVar[dict[str, Any]] = {}
+    """Env keyword arguments the controller needs (e.g. extra observation entries)."""
+
+    def __init__(self, config: Any) -> None:
+        self.config = config
+        self._memory: list[Any] = []
+
+    def _new_memory(self) -> Any:
+        return None
+
+    def _act(self, obs: np.ndarray, memory: Any) -> float:
+        raise NotImplementedError
+
+    def reset(self) -> None:
+        """Forget every environment's memory (integrator sums, previous errors)."""
+        self._memory = []
+
+    def predict(
+        self,
+        observation: np.ndarray,
+        state: Any = None,
+        episode_start: np.ndarray | None = None,
+        deterministic: bool = True,
+    ) -> tuple[np.ndarray, Any]:
+        """SB3-style ``predict``: signed duty for obs of shape (obs_dim,) or (n, obs_dim).
+
+        Args:
+            observation: env observation(s).
+            state: ignored (returned unchanged); the memory lives in the controller.
+            episode_start: bool per environment; True resets that environment's memory.
+            deterministic: ignored (the controllers are deterministic).
+
+        Returns:
+            ``(action, state)``; action float32 of shape (1,) or (n, 1).
+        """
+        obs = np.asarray(observation, dtype=np.float64)
+        single = obs.ndim == 1
+        batch = obs.reshape(1, -1) if single else obs
+        n = batch.shape[0]
+        if len(self._memory) != n:
+            self._memory = [self._new_memory() for _ in range(n)]
+        if episode_start is not None:
+            for i, start in enumerate(np.asarray(episode_start, dtype=bool).reshape(-1)):
+                if start:
+                    self._memory[i] = self._new_memory()
+        out = np.empty((n, 1), dtype=np.float32)
+        for i in range(n):
+            out[i, 0] = clip_duty(self._act(batch[i], self._memory[i]))
+        return (out[0] if single else out), state
+
+    def describe(self) -> dict[str, Any]:
+        """Name and config as plain data (for the files written beside evaluation results)."""
+        return {"controller": self.name, "config": dataclasses.asdict(self.config)}
