@@ -1,4 +1,5 @@
-"""Command line: ``pneumo-env demo`` (the README's main job), ``calibrate``, ``make-logs``."""
+"""Command line: ``pneumo-env demo`` (the README's main job), ``evaluate``, ``calibrate``,
+``make-logs``."""
 
 from __future__ import annotations
 
@@ -7,14 +8,31 @@ from pathlib import Path
 
 
 def main(argv: list[str] | None = None) -> int:
+    import sys
+
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["evaluate"]:  # its own parser: pneumo-env evaluate --help
+        from pneumo_env.evaluation.cli import main as evaluate_main
+
+        return evaluate_main(argv[1:])
     parser = argparse.ArgumentParser(prog="pneumo-env", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
+    sub.add_parser(
+        "evaluate",
+        help="score policies on the driving case, step tests and plant "
+        "variants (see pneumo-env evaluate --help)",
+    )
     demo = sub.add_parser(
         "demo",
         help="simulate the thesis's Figure 5.6 experiment and the "
         "chapter-5 properties; write a PNG and a summary",
     )
     demo.add_argument("--out", type=Path, default=Path("results/demo"), help="output folder")
+    demo.add_argument(
+        "--quick",
+        action="store_true",
+        help="plant properties and a 120 s comparison only (for smoke tests)",
+    )
     from pneumo_env.calibration import cli as calibration_cli
 
     cal = sub.add_parser("calibrate", help="fit plant parameters to a bench log (thesis ch. 3-4)")
@@ -25,7 +43,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.command == "demo":
         from pneumo_env.demo import run
 
-        run(args.out)
+        run(args.out, quick=args.quick)
         return 0
     if args.command == "calibrate":
         return calibration_cli.run_calibrate(args)

@@ -1,9 +1,11 @@
-"""The README's main job on built-in defaults: the thesis's Figure 5.6 experiment, simulated.
+"""The README's main job on built-in defaults.
 
-Writes ``fig5_6_fill_then_vent.png`` (piston position, cylinder pressure, coil
-currents and openings over 50 % supply then 50 % exhaust), ``properties.md``
-(the chapter-5 figures measured on the nominal plant) and ``config.yaml`` (the
-plant parameters used) into the output folder.
+1. The plant: the thesis's Figure 5.6 experiment simulated (``fig5_6_fill_then_vent.png``),
+   the chapter-5 properties measured on the nominal plant (``properties.md``) and the plant
+   parameters used (``config.yaml``).
+2. The comparison: every thesis controller and every shipped trained agent (``runs/*/model.zip``)
+   on the 1800 s driving case, nominal and randomised (seeds 0-2), and the step tests, through
+   ``pneumo-env evaluate`` (``comparison/table.md``, CSVs, PNG plots, ``run.json``).
 """
 
 from __future__ import annotations
@@ -132,7 +134,35 @@ def measure_properties(params: PlantParams) -> list[tuple[str, str, str]]:
     return rows
 
 
-def run(out: Path) -> Path:
+COMPARISON_POLICIES = (
+    "pid",
+    "fuzzy_i",
+    "p_feedforward",
+    "gain_scheduled",
+    "resistance_feedforward",
+)
+
+
+def shipped_agents(root: Path = Path("runs")) -> list[str]:
+    """``agent:<dir>`` for every trained agent shipped under ``runs/``."""
+    return [f"agent:{d}" for d in sorted(root.glob("*")) if (d / "model.zip").exists()]
+
+
+def run_comparison(out: Path, quick: bool = False) -> Path:
+    """The controller/agent comparison of the README, via ``pneumo-env evaluate``."""
+    from pneumo_env.evaluation.cli import main as evaluate_main
+
+    policies = list(COMPARISON_POLICIES) + shipped_agents()
+    argv = ["--policies", *policies, "--out", str(out)]
+    if quick:
+        argv += ["--scenarios", "driving", "--duration", "120", "--no-progress"]
+    else:
+        argv += ["--scenarios", "driving", "randomized", "steps", "--seeds", "0", "1", "2"]
+    evaluate_main(argv)
+    return out
+
+
+def run(out: Path, quick: bool = False) -> Path:
     out.mkdir(parents=True, exist_ok=True)
     params = PlantParams()
     t0 = time.perf_counter()
@@ -156,4 +186,6 @@ def run(out: Path) -> Path:
     text = "\n".join(lines) + "\n"
     (out / "properties.md").write_text(text)
     print(text)
+    comparison = run_comparison(out / "comparison", quick=quick)
+    print(f"Comparison table: {comparison / 'table.md'}; plots: {comparison}/*.png")
     return out

@@ -31,7 +31,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--policies",
         nargs="+",
         default=list(DEFAULT_POLICIES),
-        help=f"controller names (baselines.CONTROLLERS); default {DEFAULT_POLICIES}",
+        help=f"controller names (baselines.CONTROLLERS) or agent:RUN_DIR for a trained "
+        f"agent; default {DEFAULT_POLICIES}",
     )
     p.add_argument(
         "--config",
@@ -69,6 +70,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _policies(names: list[str], overrides: list[str]) -> list[Any]:
+    """Controllers by name; ``agent:RUN_DIR`` loads a trained SB3 agent from a run folder."""
     from baselines import make_policy
 
     paths = {}
@@ -77,7 +79,15 @@ def _policies(names: list[str], overrides: list[str]) -> list[Any]:
         if not sep:
             raise SystemExit(f"--config {item!r}: expected NAME=YAML")
         paths[name] = path
-    return [make_policy(n, paths.get(n)) for n in names]
+    out = []
+    for n in names:
+        if n.startswith("agent:"):
+            from pneumo_env.evaluation.sb3_policy import SB3Policy
+
+            out.append(SB3Policy(n.removeprefix("agent:")))
+        else:
+            out.append(make_policy(n, paths.get(n)))
+    return out
 
 
 def _git_revision() -> str:

@@ -1,0 +1,148 @@
+"""Trained agents and the thesis controllers side by side on the 1800 s driving case.
+
+Usage::
+
+    python -m agents.evaluate                       # shipped agents, 5 seeds, both plants
+    python -m agents.evaluate --seeds 0 1 --duration 300 --out results/agents_quick
+
+Scores every policy with the evaluation harness of :mod:`pneumo_env.evaluation` (the same
+code scores the classic controllers and the agents) on the nominal and on the randomised
+driving case, over the given seeds, and writes ``comparison.md`` / ``comparison.csv``
+(mean ± std over seeds), the per-seed rows, and ``learning_curves.png`` with the
+baselines' held-out levels drawn in.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+DEFAULT_AGENTS = ("runs/ppo_randomized", "runs/sac_randomized")
+DEFAULT_BASELINES = ("pid", "fuzzy_i", "p_feedforward")
+
+
+def load_policies(agent_dirs: list[str], baseline_names: list[str]) -> list[Any]:
+    from baselines import make_policy
+    from pneumo_env.evaluation.sb3_policy import SB3Policy
+
+    policies: list[Any] = [make_policy(n, None) for n in baseline_names]
+    for d in agent_dirs:
+        if (Path(d) / "model.zip").exists():
+            policies.append(SB3Policy(d))
+        else:
+            print(f"skipping {d}: no model.zip")
+    return policies
+
+
+def learning_curves(agent_dirs: list[str], baseline_names: list[str], path: Path) -> None:
+    """Learning curves of the agents with each baseline's return on the same held-out seeds."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from agents.train import TrainConfig, evaluate
+    from baselines import make_policy
+
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    seeds, env_id = None, None
+    for i, d in enumerate(agent_dirs):
+        f = Path(d) / "learning_curve.csv"
+        if not f.exists():
+            continue
+        cfg = yaml.safe_load((Path(d) / "config.yaml").read_text())
+        seeds, env_id = cfg["eval_seeds"], cfg["eval_env_id"]
+        rows = list(csv.DictReader(f.open()))
+        x = [float(r["timesteps"]) for r in rows]
+        y = [float(r["return_mean"]) for r in rows]
+        s = [float(r["return_std"]) for r in rows]
+        ax.errorbar(
+            x,
+            y,
+            yerr=s,
+            marker="o",
+            ms=3,
+            capsize=2,
+            color=f"C{i}",
+            label=f"{cfg['algo'].upper()} ({cfg['name']})",
+        )
+    if seeds is not None:
+        for j, name in enumerate(baseline_names):
+            policy = make_policy(name, None)
+            cfg = TrainConfig(
+                eval_env_id=env_id,
+                eval_seeds=list(seeds),
+                eval_env_kwargs=dict(getattr(policy, "env_kwargs", {})),
+            )
+            level = evaluate(policy, cfg)["return_mean"]
+            ax.axhline(level, ls="--", color=f"C{j + 3}", label=f"{name} (same seeds)")
+    ax.set_xlabel("environment steps")
+    ax.set_ylabel("held-out episode return")
+    ax.set_title("Learning curves on PneumoActuatorRandomized-v0")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main(argv: list[str] | None = None) -> int:
+    from pneumo_env.evaluation.scenarios import driving_case
+    from pneumo_env.evaluation.tables import aggregate, markdown_table, write_csv
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--agents", nargs="*", default=list(DEFAULT_AGENTS), help="run folders")
+    ap.add_argument("--baselines", nargs="*", default=list(DEFAULT_BASELINES))
+    ap.add_argument("--seeds", nargs="*", type=int, default=[0, 1, 2, 3, 4])
+    ap.add_argument("--duration", type=float, default=1800.0, help="seconds of the cycle")
+    ap.add_argument("--out", type=Path, default=Path("results/agents"))
+    args = ap.parse_args(argv)
+    args.out.mkdir(parents=True, exist_ok=True)
+    policies = load_policies(args.agents, args.baselines)
+    columns = (
+        ("mean_rel_error_pct", "mean rel. error (4.1) [%]"),
+        ("max_rel_error_pct", "max rel. error (4.2) [%]"),
+        ("openings_supply", "openings supply"),
+        ("openings_exhaust", "openings exhaust"),
+        ("openings_total", "openings Σ"),
+    )
+    keys = tuple(k for k, _ in columns)
+    rows: list[dict[str, Any]] = []
+    text = (
+        f"# Agents vs thesis controllers, driving case {args.duration:g} s, "
+        f"seeds {args.seeds} (mean ± std over seeds)\n\n"
+        f"Command: `python -m agents.evaluate --seeds {' '.join(map(str, args.seeds))} "
+        f"--duration {args.duration:g}`\n"
+    )
+    table_rows: list[dict[str, Any]] = []
+    for randomized in (False, True):
+        r, _ = driving_case(
+            policies,
+            seeds=tuple(args.seeds),
+            randomized=randomized,
+            duration_s=args.duration,
+            progress=True,
+        )
+        rows += r
+        plant = "randomised" if randomized else "nominal"
+        table = aggregate(r, keys)
+        for row in table:
+            row["plant"] = plant
+        table_rows += table
+        text += f"\n## {plant} plant\n\n" + markdown_table(table, columns)
+    write_csv(rows, args.out / "per_seed.csv")
+    write_csv(table_rows, args.out / "comparison.csv")
+    (args.out / "comparison.md").write_text(text)
+    print(text)
+    learning_curves(args.agents, args.baselines, args.out / "learning_curves.png")
+    np.save(args.out / "seeds.npy", np.array(args.seeds))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

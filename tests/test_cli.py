@@ -1,0 +1,31 @@
+"""The command line: the README's main job (quick form) and the sub-command wiring."""
+
+import pytest
+
+from pneumo_env.cli import main
+
+
+@pytest.mark.slow
+def test_demo_quick_writes_plot_properties_and_comparison(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # no runs/ here: classic controllers only
+    assert main(["demo", "--quick", "--out", str(tmp_path / "demo")]) == 0
+    demo = tmp_path / "demo"
+    assert (demo / "fig5_6_fill_then_vent.png").stat().st_size > 10_000
+    props = (demo / "properties.md").read_text()
+    assert "before the piston moves" in props
+    table = (demo / "comparison" / "table.md").read_text()
+    for name in ("pid", "fuzzy_i", "p_feedforward"):
+        assert f"| {name} |" in table
+
+
+def test_evaluate_is_forwarded_with_its_own_parser(capsys):
+    with pytest.raises(SystemExit) as err:
+        main(["evaluate", "--help"])
+    assert err.value.code == 0
+    assert "--policies" in capsys.readouterr().out
+
+
+def test_unknown_command_is_an_error():
+    with pytest.raises(SystemExit) as err:
+        main(["fly"])
+    assert err.value.code == 2
