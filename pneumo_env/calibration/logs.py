@@ -123,15 +123,7 @@ def validate(
     n = len(log.time_s)
     if n < 2:
         raise LogError(f"{src}: {n} data rows, need at least 2")
-    cols = {
-        "time_s": log.time_s,
-        "duty_supply": log.duties[:, 0],
-        "duty_exhaust": log.duties[:, 1],
-        "position_m": log.position_m,
-        "pressure_pa": log.pressure_pa,
-        "current_supply_a": log.current_supply_a,
-        "current_exhaust_a": log.current_exhaust_a,
-    }
+    cols = _columns(log)
     for name, v in cols.items():
         if v is None:
             continue
@@ -223,9 +215,9 @@ def load_log(
     return validate(log, period_s, stroke_m, position_tolerance_m, period_tolerance)
 
 
-def write_log(log: BenchLog, path: str | Path) -> None:
-    """Write a log in the canonical format (duty fractions; optional columns if present)."""
-    cols = {
+def _columns(log: BenchLog) -> dict[str, np.ndarray | None]:
+    """The canonical columns of a log, by name (optional ones may be None)."""
+    return {
         "time_s": log.time_s,
         "duty_supply": log.duties[:, 0],
         "duty_exhaust": log.duties[:, 1],
@@ -234,7 +226,11 @@ def write_log(log: BenchLog, path: str | Path) -> None:
         "current_supply_a": log.current_supply_a,
         "current_exhaust_a": log.current_exhaust_a,
     }
-    cols = {k: v for k, v in cols.items() if v is not None}
+
+
+def write_log(log: BenchLog, path: str | Path) -> None:
+    """Write a log in the canonical format (duty fractions; optional columns if present)."""
+    cols = {k: v for k, v in _columns(log).items() if v is not None}
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     with open(path, "w", newline="") as fh:
         w = csv.writer(fh)
