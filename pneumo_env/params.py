@@ -235,7 +235,7 @@ class SolverParams:
 
     fine_step_s: float = 100e-6
     """Substep [s] while a plunger is in flight."""
-    piston_step_s: float = 200e-6
+    piston_step_s: float = 150e-6
     """Substep [s] while the piston slides and both plungers rest on a stop."""
     coarse_step_s: float = 1e-3
     """Substep [s] while only the coil currents and the pressure move."""

@@ -2,16 +2,16 @@
 name: ppo_randomized
 algo: ppo
 env_id: PneumoActuatorRandomized-v0
-env_kwargs: {}
+env_kwargs: {history: 4, include_coil_resistance: true}
 n_envs: 4
-total_timesteps: 300000
+total_timesteps: 3000000
 seed: 0
 normalize_obs: false
 eval_env_id: PneumoActuatorRandomized-v0
-eval_env_kwargs: {}
+eval_env_kwargs: {history: 4, include_coil_resistance: true}
 eval_seeds: [10000, 10001, 10002, 10003, 10004]
-eval_every: 20000
-checkpoint_every: 100000
+eval_every: 100000
+checkpoint_every: 500000
 algo_kwargs:
   learning_rate: 0.0003
   n_steps: 512

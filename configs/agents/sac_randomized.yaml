@@ -2,13 +2,13 @@
 name: sac_randomized
 algo: sac
 env_id: PneumoActuatorRandomized-v0
-env_kwargs: {}
+env_kwargs: {history: 4, include_coil_resistance: true}
 n_envs: 1
 total_timesteps: 60000
 seed: 0
 normalize_obs: false
 eval_env_id: PneumoActuatorRandomized-v0
-eval_env_kwargs: {}
+eval_env_kwargs: {history: 4, include_coil_resistance: true}
 eval_seeds: [10000, 10001, 10002, 10003, 10004]
 eval_every: 10000
 checkpoint_every: 30000

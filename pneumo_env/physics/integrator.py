@@ -57,7 +57,7 @@ from pneumo_env.physics.valve import plunger_net_force
 N_GUARDS = 12
 INACTIVE = 1e300
 N_TRACE_COLS = 1 + L.N_STATE + 2  # t, state, coil voltages
-EVENT_TIME_TOL = 1e-6  # s, bracket width at which event location stops
+EVENT_TIME_TOL = 1e-8  # s, bracket width at which event location stops
 MAX_EVENT_ITER = 8
 MAX_SUBSTEPS = 200_000  # per period; guards against a Zeno loop
 
