@@ -29,3 +29,19 @@ def test_unknown_command_is_an_error():
     with pytest.raises(SystemExit) as err:
         main(["fly"])
     assert err.value.code == 2
+
+
+@pytest.mark.slow
+def test_evaluate_scores_a_shipped_agent_next_to_a_controller(tmp_path):
+    """The trained agents in runs/ go through the same harness as the controllers."""
+    from pathlib import Path
+
+    run = Path(__file__).resolve().parents[1] / "runs" / "sac_randomized"
+    if not (run / "model.zip").exists():
+        pytest.skip("no shipped SAC agent")
+    out = tmp_path / "ev"
+    argv = ["evaluate", "--policies", "pid", f"agent:{run}", "--scenarios", "driving", "steps",
+            "--duration", "20", "--no-progress", "--no-plots", "--out", str(out)]
+    assert main(argv) == 0
+    table = (out / "table.md").read_text()
+    assert "| pid |" in table and "| SAC |" in table

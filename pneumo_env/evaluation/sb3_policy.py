@@ -38,6 +38,11 @@ class SB3Policy:
         self.env_kwargs: dict[str, Any] = dict(cfg.get("eval_env_kwargs") or {})
         self.run_dir = run_dir
 
+    def describe(self) -> dict[str, Any]:
+        """Name, run folder and training config as plain data (written beside results)."""
+        cfg = yaml.safe_load((self.run_dir / "config.yaml").read_text())
+        return {"agent": self.name, "run_dir": str(self.run_dir), "config": cfg}
+
     def reset(self) -> None:
         """Stateless (MLP policy)."""
 
