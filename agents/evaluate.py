@@ -116,7 +116,8 @@ def main(argv: list[str] | None = None) -> int:
     text = (
         f"# Agents vs thesis controllers, driving case {args.duration:g} s, "
         f"seeds {args.seeds} (mean ± std over seeds)\n\n"
-        f"Command: `python -m agents.evaluate --seeds {' '.join(map(str, args.seeds))} "
+        f"Command: `python -m agents.evaluate --agents {' '.join(args.agents)} "
+        f"--baselines {' '.join(args.baselines)} --seeds {' '.join(map(str, args.seeds))} "
         f"--duration {args.duration:g}`\n"
     )
     table_rows: list[dict[str, Any]] = []
