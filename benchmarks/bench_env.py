@@ -27,7 +27,7 @@ from gymnasium import spaces
 
 import pneumo_env  # noqa: F401  (registers the IDs)
 from pneumo_env.params import PlantParams
-from pneumo_env.physics.integrator import step_batch
+from pneumo_env.physics.batch import step_batch
 from pneumo_env.plant import rest_state
 
 KINDS = ("zero", "saturated", "random")

@@ -35,3 +35,9 @@ def step_batch_masked(ys, ps, duties, counts, active):
         if r < 0 and -r > worst:
             worst = -r
     return worst
+
+
+@njit(cache=True, error_model="numpy")
+def step_batch(ys, ps, duties, counts):
+    """Advance all N plants one period each (``step_batch_masked`` with every plant active)."""
+    return step_batch_masked(ys, ps, duties, counts, np.ones(ys.shape[0], dtype=np.bool_))

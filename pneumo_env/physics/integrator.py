@@ -415,22 +415,3 @@ def step_period(y, p, duty_sup, duty_exh, counts, trace, ntrace):
         if not math.isfinite(y[j]):
             return -STATUS_NONFINITE
     return total
-
-
-@njit(cache=True, error_model="numpy")
-def step_batch(ys, ps, duties, counts):
-    """Advance N plants one period each: ys (N, N_STATE), ps (N, N_PARAMS), duties (N, 2).
-
-    ``counts`` (N, 2) is overwritten with each plant's openings. Returns the
-    worst status (0 if all plants stepped).
-    """
-    trace = np.empty((0, N_TRACE_COLS))
-    ntrace = np.zeros(1, dtype=np.int64)
-    worst = 0
-    for n in range(ys.shape[0]):
-        counts[n, 0] = 0
-        counts[n, 1] = 0
-        r = step_period(ys[n], ps[n], duties[n, 0], duties[n, 1], counts[n], trace, ntrace)
-        if r < 0 and -r > worst:
-            worst = -r
-    return worst

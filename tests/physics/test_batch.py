@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 
 from pneumo_env.params import PlantParams
-from pneumo_env.physics.batch import step_batch_masked
-from pneumo_env.physics.integrator import N_TRACE_COLS, step_batch, step_period
+from pneumo_env.physics.batch import step_batch, step_batch_masked
+from pneumo_env.physics.integrator import N_TRACE_COLS, step_period
 from pneumo_env.plant import rest_state
 
 
