@@ -56,15 +56,28 @@ def openings_per_period(
     return n / periods
 
 
-def opening_duty(params: PlantParams, valve: str, pressure_pa: float, tol: float = 0.0025) -> float:
-    """Smallest duty at which the valve opens once per period (5.1, Figure 5.2), by bisection."""
-    lo, hi = 0.0, 1.0
+def _bisect(lo: float, hi: float, tol: float, goes_high) -> tuple[float, float]:
+    """Bracket [lo, hi] of the duty where ``goes_high(duty)`` switches, narrowed to ``tol``.
+
+    ``goes_high(mid)`` True moves the upper end down to ``mid``, False the lower end up.
+    """
     while hi - lo > tol:
         mid = 0.5 * (lo + hi)
-        if openings_per_period(params, valve, mid, pressure_pa, periods=2) >= 1.0:
+        if goes_high(mid):
             hi = mid
         else:
             lo = mid
+    return lo, hi
+
+
+def opening_duty(params: PlantParams, valve: str, pressure_pa: float, tol: float = 0.0025) -> float:
+    """Smallest duty at which the valve opens once per period (5.1, Figure 5.2), by bisection."""
+    _, hi = _bisect(
+        0.0,
+        1.0,
+        tol,
+        lambda d: openings_per_period(params, valve, d, pressure_pa, periods=2) >= 1.0,
+    )
     return hi
 
 
@@ -76,14 +89,13 @@ def reclose_limit_duty(
     Between the opening duty and this limit every period gives one opening;
     above it the valve stays open and the periods give none.
     """
-    lo = opening_duty(params, valve, pressure_pa)
-    hi = 1.0
-    while hi - lo > tol:
-        mid = 0.5 * (lo + hi)
-        if openings_per_period(params, valve, mid, pressure_pa, periods=4) >= 1.0:
-            lo = mid
-        else:
-            hi = mid
+    start = opening_duty(params, valve, pressure_pa)
+    lo, _ = _bisect(
+        start,
+        1.0,
+        tol,
+        lambda d: openings_per_period(params, valve, d, pressure_pa, periods=4) < 1.0,
+    )
     return lo
 
 
