@@ -9,7 +9,7 @@ Scores every policy with the evaluation harness of :mod:`pneumo_env.evaluation` 
 code scores the classic controllers and the agents) on the nominal and on the randomised
 driving case, over the given seeds, and writes ``comparison.md`` / ``comparison.csv``
 (mean ± std over seeds), the per-seed rows, and ``learning_curves.png`` with the
-baselines' held-out levels drawn in.
+baselines' levels on the same held-out episodes drawn in (one panel per evaluation env).
 """
 
 from __future__ import annotations
@@ -22,7 +22,8 @@ from typing import Any
 import numpy as np
 import yaml
 
-DEFAULT_AGENTS = ("runs/ppo_randomized", "runs/sac_randomized")
+DEFAULT_AGENTS = tuple(str(d) for d in sorted(Path("runs").glob("*")) if (d / "model.zip").exists())
+"""Every shipped run folder with a ``model.zip``."""
 DEFAULT_BASELINES = ("pid", "fuzzy_i", "p_feedforward")
 
 
@@ -39,8 +40,19 @@ def load_policies(agent_dirs: list[str], baseline_names: list[str]) -> list[Any]
     return policies
 
 
+def _scenario_key(cfg: dict[str, Any]) -> str:
+    """The held-out evaluation a run's curve is on (its env ID and non-observation options)."""
+    from pneumo_env.evaluation.sb3_policy import POLICY_ENV_KWARGS
+
+    kw = {k: v for k, v in (cfg.get("eval_env_kwargs") or {}).items()}
+    for k in POLICY_ENV_KWARGS:
+        kw.pop(k, None)
+    return yaml.safe_dump({"id": cfg["eval_env_id"], "seeds": cfg["eval_seeds"], **kw})
+
+
 def learning_curves(agent_dirs: list[str], baseline_names: list[str], path: Path) -> None:
-    """Learning curves of the agents with each baseline's return on the same held-out seeds."""
+    """Learning curves of the agents, one panel per held-out evaluation env, with each
+    baseline's return on the same held-out episodes drawn in."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -49,43 +61,43 @@ def learning_curves(agent_dirs: list[str], baseline_names: list[str], path: Path
     from agents.train import TrainConfig, evaluate
     from baselines import make_policy
 
-    fig, ax = plt.subplots(figsize=(8, 4.5))
-    seeds, env_id = None, None
+    groups: dict[str, list[tuple[int, str, dict[str, Any]]]] = {}
     for i, d in enumerate(agent_dirs):
-        f = Path(d) / "learning_curve.csv"
-        if not f.exists():
+        if not (Path(d) / "learning_curve.csv").exists():
             continue
         cfg = yaml.safe_load((Path(d) / "config.yaml").read_text())
-        seeds, env_id = cfg["eval_seeds"], cfg["eval_env_id"]
-        rows = list(csv.DictReader(f.open()))
-        x = [float(r["timesteps"]) for r in rows]
-        y = [float(r["return_mean"]) for r in rows]
-        s = [float(r["return_std"]) for r in rows]
-        ax.errorbar(
-            x,
-            y,
-            yerr=s,
-            marker="o",
-            ms=3,
-            capsize=2,
-            color=f"C{i}",
-            label=f"{cfg['algo'].upper()} ({cfg['name']})",
-        )
-    if seeds is not None:
+        groups.setdefault(_scenario_key(cfg), []).append((i, d, cfg))
+    if not groups:
+        return
+    fig, axes = plt.subplots(len(groups), 1, figsize=(8, 4.2 * len(groups)), squeeze=False)
+    for ax, runs in zip(axes[:, 0], groups.values(), strict=True):
+        for i, d, cfg in runs:
+            rows = list(csv.DictReader((Path(d) / "learning_curve.csv").open()))
+            x = [float(r["timesteps"]) for r in rows]
+            y = [float(r["return_mean"]) for r in rows]
+            s = [float(r["return_std"]) for r in rows]
+            label = f"{cfg['algo'].upper()} ({cfg['name']})"
+            ax.errorbar(x, y, yerr=s, marker="o", ms=3, capsize=2, color=f"C{i}", label=label)
+        cfg = runs[0][2]
         for j, name in enumerate(baseline_names):
             policy = make_policy(name, None)
-            cfg = TrainConfig(
-                eval_env_id=env_id,
-                eval_seeds=list(seeds),
-                eval_env_kwargs=dict(getattr(policy, "env_kwargs", {})),
+            kwargs = {**cfg.get("eval_env_kwargs", {}), **getattr(policy, "env_kwargs", {})}
+            tc = TrainConfig(
+                eval_env_id=cfg["eval_env_id"],
+                eval_seeds=list(cfg["eval_seeds"]),
+                eval_env_kwargs=kwargs,
             )
-            level = evaluate(policy, cfg)["return_mean"]
-            ax.axhline(level, ls="--", color=f"C{j + 3}", label=f"{name} (same seeds)")
-    ax.set_xlabel("environment steps")
-    ax.set_ylabel("held-out episode return")
-    ax.set_title("Learning curves on PneumoActuatorRandomized-v0")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+            level = evaluate(policy, tc)["return_mean"]
+            ax.axhline(level, ls="--", color=f"C{len(agent_dirs) + j}", label=f"{name}")
+        ref = (cfg.get("eval_env_kwargs") or {}).get("reference", "random steps")
+        ax.set_title(
+            f"held-out {cfg['eval_env_id']}, seeds {cfg['eval_seeds'][0]}…, reference: {ref}",
+            fontsize=9,
+        )
+        ax.set_xlabel("environment steps")
+        ax.set_ylabel("held-out episode return")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

@@ -67,6 +67,9 @@ class TrainConfig:
     """Parent folder of the run folder."""
     progress_bar: bool = True
     """Show SB3's progress bar."""
+    residual: dict[str, Any] | None = None
+    """Residual RL (:mod:`agents.residual`): ``{"base": name, "scale": s}`` trains a correction
+    on top of that controller, in training and in evaluation; None: the agent acts alone."""
 
     def __post_init__(self) -> None:
         if self.algo not in ALGOS:
@@ -77,6 +80,12 @@ class TrainConfig:
                 raise ValueError(f"TrainConfig.{name}={value!r} must be an int >= 1")
         if not self.eval_seeds:
             raise ValueError("TrainConfig.eval_seeds must not be empty")
+        if self.residual is not None:
+            from agents.residual import ResidualConfig
+
+            if not isinstance(self.residual, dict):
+                raise ValueError(f"TrainConfig.residual={self.residual!r} must be a mapping")
+            ResidualConfig.from_dict(self.residual)  # validates
 
     @classmethod
     def from_yaml(cls, path: str | Path, overrides: list[str] | None = None) -> TrainConfig:
@@ -95,20 +104,28 @@ class TrainConfig:
         return cls(**data)
 
 
-def make_env(env_id: str, env_kwargs: dict[str, Any]):
+def make_env(env_id: str, env_kwargs: dict[str, Any], residual: dict[str, Any] | None = None):
+    """``gymnasium.make(env_id, **env_kwargs)``, wrapped for residual RL if ``residual``."""
     import gymnasium as gym
 
     import pneumo_env  # noqa: F401  (registers the IDs)
 
-    return gym.make(env_id, **env_kwargs)
+    env = gym.make(env_id, **env_kwargs)
+    if residual is not None:
+        from agents.residual import ResidualWrapper
+
+        env = ResidualWrapper(env, residual)
+    return env
 
 
 def evaluate(model, cfg: TrainConfig, vecnorm=None) -> dict[str, float]:
     """One deterministic episode per held-out seed: return, mean |error|, openings."""
     returns, errors, openings = [], [], []
     for seed in cfg.eval_seeds:
-        env = make_env(cfg.eval_env_id, cfg.eval_env_kwargs)
+        env = make_env(cfg.eval_env_id, cfg.eval_env_kwargs, cfg.residual)
         obs, _ = env.reset(seed=seed)
+        if hasattr(model, "reset"):  # a classic controller: forget the previous episode
+            model.reset()
         done, ret, err, n_open, steps = False, 0.0, 0.0, 0, 0
         while not done:
             o = vecnorm.normalize_obs(obs) if vecnorm is not None else obs
@@ -179,11 +196,10 @@ def train(cfg: TrainConfig) -> Path:
 
     # --- environments: training envs seeded seed, seed+1, ...; evaluation on held-out seeds
     venv = make_vec_env(
-        cfg.env_id,
+        lambda: make_env(cfg.env_id, cfg.env_kwargs, cfg.residual),
         n_envs=cfg.n_envs,
         seed=cfg.seed,
         vec_env_cls=DummyVecEnv,
-        env_kwargs=cfg.env_kwargs,
     )
     if cfg.normalize_obs:
         venv = VecNormalize(venv, norm_obs=True, norm_reward=False)
@@ -211,6 +227,9 @@ def train(cfg: TrainConfig) -> Path:
             self.next_ckpt = cfg.checkpoint_every or None
             self.best = -np.inf
             self.t0 = time.perf_counter()
+
+        def _on_training_start(self) -> None:
+            self._evaluate()  # the untrained policy: where the learning curve starts
 
         def _on_step(self) -> bool:
             if self.num_timesteps >= self.next_eval:

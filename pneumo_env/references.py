@@ -255,8 +255,9 @@ GENERATORS = {
 
 
 def make_reference(spec: Any) -> Any:
-    """A generator from a name (``"random_steps"``), a mapping ``{"type": name, **fields}``,
-    or an object that already has ``generate``.
+    """A generator from a name (``"random_steps"``), a mapping ``{"type": name, **fields}``
+    (``{"type": "mixture", "generators": [spec, ...], "weights": [...]}`` for a
+    :class:`Mixture`), or an object that already has ``generate``.
 
     Raises:
         ValueError: unknown name (the message lists the valid ones) or bad fields.
@@ -269,6 +270,17 @@ def make_reference(spec: Any) -> Any:
         raise ValueError(f"reference={spec!r} must be a generator, a name or a mapping with 'type'")
     fields = dict(spec)
     name = fields.pop("type")
+    if name == "mixture":  # {"type": "mixture", "generators": [spec, ...], "weights": [...]}
+        gens = fields.pop("generators", None)
+        if not isinstance(gens, (list, tuple)):
+            raise ValueError(f"reference 'mixture': generators={gens!r} must be a list of specs")
+        weights = fields.pop("weights", None)
+        if fields:
+            raise ValueError(f"reference 'mixture' has no field(s) {sorted(fields)}")
+        return Mixture(
+            tuple(make_reference(g) for g in gens),
+            None if weights is None else tuple(float(w) for w in weights),
+        )
     if name not in GENERATORS:
         raise ValueError(f"reference type {name!r} unknown; valid: {sorted(GENERATORS)}")
     try:

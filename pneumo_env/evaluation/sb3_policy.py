@@ -11,13 +11,17 @@ from typing import Any
 
 import yaml
 
+POLICY_ENV_KWARGS = ("action_mode", "include_coil_resistance", "history", "privileged")
+"""Env options a trained policy needs (what it observes and how it acts). The rest of its
+training env (reference, episode length, randomisation, reward) belongs to the scenario."""
+
 
 class SB3Policy:
     """``predict`` of a trained agent plus the env options it was trained with.
 
     Args:
         run_dir: a run folder of ``agents/train.py`` (``model.zip`` and ``config.yaml``).
-        name: label in tables (default: the algorithm, e.g. ``PPO``).
+        name: label in tables (default: algorithm and run name, e.g. ``PPO (ppo_randomized)``).
     """
 
     def __init__(self, run_dir: str | Path, name: str | None = None) -> None:
@@ -34,9 +38,19 @@ class SB3Policy:
                 f"{run_dir}/config.yaml: algo={cfg.get('algo')!r} not in {list(algos)}"
             )
         self.model = algos[cfg["algo"]].load(model_file, device="cpu")
-        self.name = name or cfg["algo"].upper()
-        self.env_kwargs: dict[str, Any] = dict(cfg.get("eval_env_kwargs") or {})
+        self.name = name or f"{cfg['algo'].upper()} ({cfg.get('name', run_dir.name)})"
+        trained = cfg.get("eval_env_kwargs") or {}
+        self.env_kwargs: dict[str, Any] = {
+            k: v for k, v in trained.items() if k in POLICY_ENV_KWARGS
+        }
         self.run_dir = run_dir
+        self._residual = None
+        if cfg.get("residual") is not None:  # agent + base controller (agents/residual.py)
+            from agents.residual import ResidualConfig, ResidualPolicy
+
+            rc = ResidualConfig.from_dict(cfg["residual"])
+            self._residual = ResidualPolicy(self.model, rc)
+            self.name = name or f"{self.name} on {rc.base}"
 
     def describe(self) -> dict[str, Any]:
         """Name, run folder and training config as plain data (written beside results)."""
@@ -44,7 +58,11 @@ class SB3Policy:
         return {"agent": self.name, "run_dir": str(self.run_dir), "config": cfg}
 
     def reset(self) -> None:
-        """Stateless (MLP policy)."""
+        """Forget the base controller's memory (residual agents; an MLP alone is stateless)."""
+        if self._residual is not None:
+            self._residual.reset()
 
     def predict(self, obs, state=None, episode_start=None, deterministic=True):
+        if self._residual is not None:
+            return self._residual.predict(obs, state, episode_start, deterministic)
         return self.model.predict(obs, state, episode_start, deterministic)

@@ -79,3 +79,29 @@ def test_make_reference() -> None:
         R.make_reference("square")
     with pytest.raises(ValueError, match="level_range"):
         R.RandomSteps(level_range=(0.9, 0.1))
+
+
+def test_make_reference_builds_a_mixture_from_nested_specs() -> None:
+    spec = {
+        "type": "mixture",
+        "generators": ["random_steps", {"type": "driving_case", "random_start": True}],
+        "weights": [0.0, 1.0],
+    }
+    mix = R.make_reference(spec)
+    assert isinstance(mix, R.Mixture)
+    assert isinstance(mix.generators[1], R.DrivingCase) and mix.generators[1].random_start
+    # weight 0 on the steps: every draw is a piece of the driving case (same rng, same piece)
+    a = mix.generate(np.random.default_rng(4), 300, 0.02)
+    b = mix.generators[1].generate(_after_choice(4), 300, 0.02)
+    np.testing.assert_array_equal(a, b)
+    with pytest.raises(ValueError, match="generators"):
+        R.make_reference({"type": "mixture"})
+    with pytest.raises(ValueError, match="no field"):
+        R.make_reference({"type": "mixture", "generators": ["sine"], "mode": 1})
+
+
+def _after_choice(seed: int) -> np.random.Generator:
+    """A generator in the state Mixture leaves it in after choosing among two generators."""
+    rng = np.random.default_rng(seed)
+    rng.choice(2, p=[0.0, 1.0])
+    return rng

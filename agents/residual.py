@@ -1,0 +1,158 @@
+"""Residual RL: the agent learns a correction on top of a classic controller.
+
+The applied signed duty is
+
+    u = clip(u_base + scale · a, −1, 1)
+
+with ``u_base`` the duty the base controller (default P + feedforward, thesis 6.6) computes
+from the same observation and ``a ∈ [−1, 1]`` the agent's action. The agent observes the
+env's observation with ``u_base`` appended, so at ``a = 0`` the pair *is* the baseline: a
+policy whose mean output starts near zero (SB3's PPO initialises its action layer with gain
+0.01) starts at the baseline's performance and only has to learn where to deviate.
+
+:class:`ResidualWrapper` is the training env (a Gymnasium wrapper); :class:`ResidualPolicy`
+is the same composition as a policy of the evaluation harness (it sees the plain env's
+observation, runs the base controller and the trained model, and returns ``u``). Both use
+:func:`augment` and :func:`combine`, so training and evaluation cannot drift apart.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+
+@dataclass(frozen=True)
+class ResidualConfig:
+    """Which controller the agent corrects, and by how much it may."""
+
+    base: str = "p_feedforward"
+    """Base controller, a name of :data:`baselines.CONTROLLERS` (not ``oracle``)."""
+    scale: float = 0.3
+    """Largest correction [signed duty]: ``u = u_base + scale · a`` with ``|a| <= 1``."""
+    base_config: dict[str, Any] | None = None
+    """Config of the base controller; None: its tuned ``configs/baselines/<base>.yaml``."""
+
+    def __post_init__(self) -> None:
+        from baselines import CONTROLLERS
+
+        valid = sorted(set(CONTROLLERS) - {"oracle"})
+        if self.base not in valid:
+            raise ValueError(f"ResidualConfig.base={self.base!r} must be one of {valid}")
+        s = self.scale
+        if isinstance(s, bool) or not isinstance(s, (int, float)) or not 0.0 < s <= 2.0:
+            raise ValueError(f"ResidualConfig.scale={s!r} is outside the allowed range (0, 2]")
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> ResidualConfig:
+        valid = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(data) - valid)
+        if unknown:
+            raise ValueError(f"ResidualConfig has no field(s) {unknown}; valid: {sorted(valid)}")
+        return cls(**data)
+
+    def make_base(self) -> Any:
+        from baselines import make_policy
+
+        return make_policy(self.base, self.base_config)
+
+
+def augment(obs: np.ndarray, u_base: np.ndarray) -> np.ndarray:
+    """The agent's observation: the env's observation(s) with the base duty appended."""
+    obs = np.asarray(obs, dtype=np.float32)
+    u = np.asarray(u_base, dtype=np.float32).reshape(*obs.shape[:-1], 1)
+    return np.concatenate([obs, u], axis=-1)
+
+
+def combine(u_base: np.ndarray, action: np.ndarray, scale: float) -> np.ndarray:
+    """Applied duty ``clip(u_base + scale · clip(a, −1, 1), −1, 1)`` as float32."""
+    a = np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0)
+    u = np.asarray(u_base, dtype=np.float64).reshape(a.shape) + scale * a
+    return np.clip(u, -1.0, 1.0).astype(np.float32)
+
+
+class ResidualWrapper(gym.Wrapper, gym.utils.RecordConstructorArgs):
+    """Residual-action wrapper around a signed-action ``PneumoActuatorEnv``.
+
+    Args:
+        env: the env (``action_mode="signed"``; the base controller's ``env_kwargs``, e.g.
+            ``include_coil_resistance``, must have been passed to it).
+        config: :class:`ResidualConfig` or a mapping of its fields.
+
+    ``info["base_action"]`` and ``info["residual_action"]`` hold the two parts of each step's
+    duty.
+    """
+
+    def __init__(self, env: gym.Env, config: ResidualConfig | dict[str, Any] | None = None):
+        gym.utils.RecordConstructorArgs.__init__(self, config=config)
+        super().__init__(env)
+        if config is None:
+            config = ResidualConfig()
+        elif isinstance(config, dict):
+            config = ResidualConfig.from_dict(config)
+        self.config = config
+        if env.action_space.shape != (1,):
+            raise ValueError(
+                f"ResidualWrapper needs the signed action (shape (1,)), got "
+                f"{env.action_space.shape}"
+            )
+        self.base = config.make_base()
+        need = getattr(self.base, "env_kwargs", {})
+        inner = env.unwrapped
+        for key, value in need.items():
+            if getattr(inner, key, value) != value:
+                raise ValueError(f"base controller {config.base!r} needs env {key}={value!r}")
+        low = np.append(env.observation_space.low, -1.0).astype(np.float32)
+        high = np.append(env.observation_space.high, 1.0).astype(np.float32)
+        self.observation_space = spaces.Box(low, high, dtype=np.float32)
+        self.action_space = spaces.Box(-1.0, 1.0, (1,), dtype=np.float32)
+        self._u_base = np.zeros(1, dtype=np.float32)
+
+    def _observe(self, obs: np.ndarray, start: bool) -> np.ndarray:
+        self._u_base, _ = self.base.predict(obs, None, np.array([start]), True)
+        return augment(obs, self._u_base)
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        obs, info = self.env.reset(seed=seed, options=options)
+        self.base.reset()
+        return self._observe(obs, True), info
+
+    def step(self, action):
+        a = np.asarray(action, dtype=np.float64)
+        if np.isnan(a).any():
+            raise ValueError(f"action={action!r} contains NaN")
+        u_base = self._u_base
+        u = combine(u_base, a, self.config.scale)
+        obs, reward, terminated, truncated, info = self.env.step(u)
+        info["base_action"] = float(u_base[0])
+        info["residual_action"] = float(u[0] - u_base[0])
+        return self._observe(obs, False), reward, terminated, truncated, info
+
+
+class ResidualPolicy:
+    """A trained residual agent plus its base controller, as one harness policy.
+
+    Args:
+        model: object with SB3's ``predict`` trained on :class:`ResidualWrapper` observations.
+        config: the :class:`ResidualConfig` it was trained with.
+    """
+
+    def __init__(self, model: Any, config: ResidualConfig) -> None:
+        self.model = model
+        self.config = config
+        self.base = config.make_base()
+        self.env_kwargs: dict[str, Any] = dict(getattr(self.base, "env_kwargs", {}))
+
+    def reset(self) -> None:
+        self.base.reset()
+
+    def predict(self, obs, state=None, episode_start=None, deterministic=True):
+        obs = np.asarray(obs, dtype=np.float32)
+        u_base, _ = self.base.predict(obs, None, episode_start, True)
+        a, state = self.model.predict(augment(obs, u_base), state, episode_start, deterministic)
+        return combine(u_base, a, self.config.scale), state

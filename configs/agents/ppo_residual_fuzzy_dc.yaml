@@ -1,0 +1,44 @@
+# Residual PPO on fuzzy-I (thesis 6.4) tuned for the driving case: trained and evaluated on
+# 30 s pieces of the driving cycle (random start), a smaller correction (±0.2 duty), less
+# exploration noise and a lower learning rate (fine-tuning a good controller, not learning
+# one).
+name: ppo_residual_fuzzy_dc
+algo: ppo
+env_id: PneumoActuatorRandomized-v0
+env_kwargs:
+  history: 4
+  include_coil_resistance: true
+  episode_steps: 1500
+  max_episode_steps: 1500
+  reference: {type: driving_case, random_start: true}
+n_envs: 4
+total_timesteps: 2000000
+seed: 0
+normalize_obs: false
+eval_env_id: PneumoActuatorRandomized-v0
+eval_env_kwargs:
+  history: 4
+  include_coil_resistance: true
+  episode_steps: 1500
+  max_episode_steps: 1500
+  reference: {type: driving_case, random_start: true}
+eval_seeds: [10000, 10001, 10002, 10003, 10004]
+eval_every: 100000
+checkpoint_every: 500000
+residual: {base: fuzzy_i, scale: 0.2}
+algo_kwargs:
+  learning_rate: 0.0001
+  n_steps: 1024
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.0
+  vf_coef: 0.5
+  max_grad_norm: 0.5
+policy_kwargs:
+  net_arch: [64, 64]
+  log_std_init: -1.5   # exploration std 0.22 × 0.2 = 0.045 duty around the baseline
+out_dir: runs
+progress_bar: true

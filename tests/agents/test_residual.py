@@ -1,0 +1,149 @@
+"""Residual RL: the wrapper, the composed policy and a short residual training run."""
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import pneumo_env  # noqa: F401
+from agents.residual import ResidualConfig, ResidualPolicy, ResidualWrapper, augment, combine
+from agents.train import TrainConfig, train
+from baselines import make_policy
+
+KW = {"history": 4, "include_coil_resistance": True, "episode_steps": 150}
+
+
+class ZeroModel:
+    """A model whose correction is always 0 (checks the composition, not learning)."""
+
+    def predict(self, obs, state=None, episode_start=None, deterministic=True):
+        return np.zeros((*np.shape(obs)[:-1], 1), np.float32), state
+
+
+def _run_plain(base, seed, n):
+    env = gym.make("PneumoActuatorRandomized-v0", **KW)
+    obs, _ = env.reset(seed=seed)
+    policy = make_policy(base, None)
+    start, positions = True, []
+    for _ in range(n):
+        u, _ = policy.predict(obs, None, np.array([start]))
+        start = False
+        obs, _, _, _, info = env.step(u)
+        positions.append(info["state"]["piston_position_m"])
+    return np.array(positions)
+
+
+@pytest.mark.parametrize("base", ["p_feedforward", "fuzzy_i"])
+def test_zero_correction_is_the_base_controller_step_for_step(base):
+    n = 150
+    env = ResidualWrapper(gym.make("PneumoActuatorRandomized-v0", **KW), {"base": base})
+    obs, _ = env.reset(seed=7)
+    assert obs.shape == (env.env.observation_space.shape[0] + 1,)
+    positions = []
+    for _ in range(n):
+        obs, _, _, _, info = env.step(np.zeros(1, np.float32))
+        assert info["residual_action"] == 0.0
+        positions.append(info["state"]["piston_position_m"])
+    np.testing.assert_array_equal(np.array(positions), _run_plain(base, 7, n))
+
+
+@pytest.mark.filterwarnings("ignore:.*different from the unwrapped")
+def test_wrapper_passes_both_env_checkers_and_bounds_the_observation():
+    from gymnasium.utils.env_checker import check_env
+    from stable_baselines3.common.env_checker import check_env as sb3_check_env
+
+    env = ResidualWrapper(gym.make("PneumoActuatorRandomized-v0", **KW))
+    check_env(env, skip_render_check=True)
+    sb3_check_env(env, warn=True)
+    obs, _ = env.reset(seed=0)
+    for _ in range(50):
+        obs, *_ = env.step(env.action_space.sample())
+        assert env.observation_space.contains(obs)
+
+
+def test_correction_is_added_scaled_and_the_sum_saturates():
+    np.testing.assert_allclose(combine(np.array([0.2]), np.array([0.5]), 0.3), [0.35], atol=1e-7)
+    assert combine(np.array([0.9]), np.array([1.0]), 0.3)[0] == 1.0
+    assert combine(np.array([-0.9]), np.array([-5.0]), 0.3)[0] == -1.0
+    # |a| > 1 is clipped before scaling: at most `scale` of correction
+    np.testing.assert_allclose(combine(np.array([0.0]), np.array([3.0]), 0.3), [0.3], atol=1e-7)
+    assert augment(np.zeros((2, 4)), np.ones((2, 1))).shape == (2, 5)
+
+
+def test_wrapper_records_both_parts_of_the_duty():
+    env = ResidualWrapper(gym.make("PneumoActuatorRandomized-v0", **KW), {"scale": 0.5})
+    obs, _ = env.reset(seed=1)
+    u_base = obs[-1]
+    _, _, _, _, info = env.step(np.array([0.4], np.float32))
+    assert info["base_action"] == pytest.approx(u_base, abs=1e-6)
+    expected = float(np.clip(u_base + 0.2, -1, 1)) - u_base
+    assert info["residual_action"] == pytest.approx(expected, abs=1e-6)
+    assert info["duties"]["supply"] + info["duties"]["exhaust"] == pytest.approx(
+        abs(u_base + info["residual_action"]), abs=1e-6
+    )
+
+
+def test_bad_configs_name_the_field():
+    with pytest.raises(ValueError, match="ResidualConfig.base='oracle'"):
+        ResidualConfig(base="oracle")
+    with pytest.raises(ValueError, match=r"ResidualConfig.scale=0.*\(0, 2\]"):
+        ResidualConfig(scale=0)
+    with pytest.raises(ValueError, match="no field"):
+        ResidualConfig.from_dict({"bas": "pid"})
+    with pytest.raises(ValueError, match="signed action"):
+        ResidualWrapper(gym.make("PneumoActuator-v0", action_mode="two_channel"))
+    with pytest.raises(ValueError, match="needs env include_coil_resistance"):
+        ResidualWrapper(gym.make("PneumoActuator-v0"), {"base": "resistance_feedforward"})
+    with pytest.raises(ValueError, match="TrainConfig.residual"):
+        TrainConfig(residual="fuzzy_i")
+
+
+def test_residual_policy_with_zero_model_scores_as_the_base_in_the_harness():
+    from pneumo_env.evaluation.runner import run_episode
+
+    policy = ResidualPolicy(ZeroModel(), ResidualConfig(base="fuzzy_i"))
+    kw = {"episode_steps": 200}
+    a = run_episode(policy, "PneumoActuatorRandomized-v0", seed=3, env_kwargs=kw)
+    b = run_episode(
+        make_policy("fuzzy_i", None), "PneumoActuatorRandomized-v0", seed=3, env_kwargs=kw
+    )
+    np.testing.assert_array_equal(a.position, b.position)
+    np.testing.assert_array_equal(a.action, b.action)
+
+
+@pytest.mark.slow
+def test_short_residual_training_saves_loads_and_evaluates_like_training(tmp_path):
+    """The harness policy built from a residual run equals the model on the wrapped env."""
+    from pneumo_env.evaluation.sb3_policy import SB3Policy
+
+    over = [
+        "total_timesteps=512",
+        "n_envs=2",
+        "eval_every=512",
+        "checkpoint_every=0",
+        "algo_kwargs={n_steps: 256, batch_size: 128, n_epochs: 2}",
+        f"out_dir={tmp_path}",
+        "name=res",
+        "progress_bar=false",
+        "eval_seeds=[10000]",
+        "env_kwargs={history: 4, include_coil_resistance: true, episode_steps: 100}",
+        "eval_env_kwargs={history: 4, include_coil_resistance: true, episode_steps: 100}",
+    ]
+    cfg = TrainConfig.from_yaml("configs/agents/ppo_residual_pff.yaml", over)
+    run = train(cfg)
+    policy = SB3Policy(run)
+    assert policy.name == "PPO (res) on p_feedforward"
+    # what the policy observes travels with it; the training episode length does not
+    assert policy.env_kwargs == {"history": 4, "include_coil_resistance": True}
+    env = ResidualWrapper(gym.make(cfg.eval_env_id, **cfg.eval_env_kwargs), cfg.residual)
+    plain = gym.make(cfg.eval_env_id, **cfg.eval_env_kwargs)
+    obs_w, _ = env.reset(seed=5)
+    obs_p, _ = plain.reset(seed=5)
+    policy.reset()
+    start = True
+    for _ in range(100):
+        a, _ = policy.model.predict(obs_w, deterministic=True)
+        obs_w, _, _, _, info_w = env.step(a)
+        u, _ = policy.predict(obs_p, None, np.array([start]), True)
+        start = False
+        obs_p, _, _, _, info_p = plain.step(u)
+        assert info_p["state"] == info_w["state"]
