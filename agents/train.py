@@ -46,7 +46,9 @@ class TrainConfig:
     total_timesteps: int = 200_000
     """Environment steps to train for (all envs together)."""
     seed: int = 0
-    """Seed of the agent, the training envs (seed, seed+1, ...) and torch."""
+    """Seed of the agent, the training envs (seed, seed+1, ...) and torch. Training env k's
+    first episode has the plant that ``reset(seed=seed+k)`` draws in any ID, so keep
+    seed … seed+n_envs−1 clear of the seeds you evaluate on (the driving-case tables use 0–4)."""
     normalize_obs: bool = False
     """Wrap the training envs in VecNormalize (observations only)."""
     eval_env_id: str = "PneumoActuatorRandomized-v0"

@@ -134,6 +134,10 @@ def test_short_residual_training_saves_loads_and_evaluates_like_training(tmp_pat
     assert policy.name == "PPO (res) on p_feedforward"
     # what the policy observes travels with it; the training episode length does not
     assert policy.env_kwargs == {"history": 4, "include_coil_resistance": True}
+    from agents.evaluate import learning_curves
+
+    learning_curves([str(run)], ["pid"], tmp_path / "curves.png")
+    assert (tmp_path / "curves.png").stat().st_size > 10_000
     env = ResidualWrapper(gym.make(cfg.eval_env_id, **cfg.eval_env_kwargs), cfg.residual)
     plain = gym.make(cfg.eval_env_id, **cfg.eval_env_kwargs)
     obs_w, _ = env.reset(seed=5)
@@ -147,3 +151,14 @@ def test_short_residual_training_saves_loads_and_evaluates_like_training(tmp_pat
         start = False
         obs_p, _, _, _, info_p = plain.step(u)
         assert info_p["state"] == info_w["state"]
+
+
+def test_learning_curves_share_a_panel_only_on_the_same_held_out_episodes():
+    from agents.evaluate import _scenario_key
+
+    a = {"eval_env_id": "E", "eval_seeds": [1], "eval_env_kwargs": {"history": 4}}
+    b = {"eval_env_id": "E", "eval_seeds": [1], "eval_env_kwargs": {"privileged": True}}
+    c = {"eval_env_id": "E", "eval_seeds": [1], "eval_env_kwargs": {"reference": "sine"}}
+    d = {"eval_env_id": "E", "eval_seeds": [2], "eval_env_kwargs": {}}
+    assert _scenario_key(a) == _scenario_key(b)  # observation options do not change the task
+    assert len({_scenario_key(x) for x in (a, c, d)}) == 3
