@@ -37,6 +37,11 @@ class ResidualConfig:
     """Largest correction [signed duty]: ``u = u_base + scale · a`` with ``|a| <= 1``."""
     base_config: dict[str, Any] | None = None
     """Config of the base controller; None: its tuned ``configs/baselines/<base>.yaml``."""
+    error_gain: float = 0.0
+    """If > 0, the agent also observes ``tanh(error_gain · (r − y_k))`` for the current and
+    each history measurement ``y_k`` [-]: the error magnified to the scale of the inputs.
+    The tracking errors that matter (0.1-1 % of stroke) are otherwise 1e-3 of the input
+    range, too small for an MLP to resolve. 0: off."""
 
     def __post_init__(self) -> None:
         from baselines import CONTROLLERS
@@ -47,6 +52,11 @@ class ResidualConfig:
         s = self.scale
         if isinstance(s, bool) or not isinstance(s, (int, float)) or not 0.0 < s <= 2.0:
             raise ValueError(f"ResidualConfig.scale={s!r} is outside the allowed range (0, 2]")
+        g = self.error_gain
+        if isinstance(g, bool) or not isinstance(g, (int, float)) or not 0.0 <= g <= 1e4:
+            raise ValueError(
+                f"ResidualConfig.error_gain={g!r} is outside the allowed range [0, 10000]"
+            )
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> ResidualConfig:
@@ -62,11 +72,37 @@ class ResidualConfig:
         return make_policy(self.base, self.base_config)
 
 
-def augment(obs: np.ndarray, u_base: np.ndarray) -> np.ndarray:
-    """The agent's observation: the env's observation(s) with the base duty appended."""
+def augment(
+    obs: np.ndarray,
+    u_base: np.ndarray,
+    error_gain: float = 0.0,
+    history: int = 0,
+    history_start: int = 4,
+) -> np.ndarray:
+    """The agent's observation: the env's observation(s), the base duty and, with
+    ``error_gain > 0``, the magnified errors ``tanh(g·(r − y))`` of the current measurement
+    and of the ``history`` past ones (found at ``obs[..., history_start:]``)."""
     obs = np.asarray(obs, dtype=np.float32)
     u = np.asarray(u_base, dtype=np.float32).reshape(*obs.shape[:-1], 1)
-    return np.concatenate([obs, u], axis=-1)
+    parts = [obs, u]
+    if error_gain > 0.0:
+        r = obs[..., 1:2]
+        y = np.concatenate([obs[..., 0:1], obs[..., history_start : history_start + history]], -1)
+        parts.append(np.tanh(error_gain * (r - y)).astype(np.float32))
+    return np.concatenate(parts, axis=-1)
+
+
+def history_layout(env_kwargs_or_env: Any) -> tuple[int, int]:
+    """(history length, index of the first history position) of an env or its kwargs."""
+    get = (
+        env_kwargs_or_env.get
+        if isinstance(env_kwargs_or_env, dict)
+        else lambda k, d: getattr(env_kwargs_or_env, k, d)
+    )
+    history = int(get("history", 0))
+    action_dim = 2 if get("action_mode", "signed") == "two_channel" else 1
+    start = 3 + action_dim + (2 if get("include_coil_resistance", False) else 0)
+    return history, start
 
 
 def combine(u_base: np.ndarray, action: np.ndarray, scale: float) -> np.ndarray:
@@ -107,15 +143,19 @@ class ResidualWrapper(gym.Wrapper, gym.utils.RecordConstructorArgs):
         for key, value in need.items():
             if getattr(inner, key, value) != value:
                 raise ValueError(f"base controller {config.base!r} needs env {key}={value!r}")
-        low = np.append(env.observation_space.low, -1.0).astype(np.float32)
-        high = np.append(env.observation_space.high, 1.0).astype(np.float32)
+        self._history, self._history_start = history_layout(inner)
+        extra = 1 + (1 + self._history if config.error_gain > 0 else 0)
+        low = np.append(env.observation_space.low, [-1.0] * extra).astype(np.float32)
+        high = np.append(env.observation_space.high, [1.0] * extra).astype(np.float32)
         self.observation_space = spaces.Box(low, high, dtype=np.float32)
         self.action_space = spaces.Box(-1.0, 1.0, (1,), dtype=np.float32)
         self._u_base = np.zeros(1, dtype=np.float32)
 
     def _observe(self, obs: np.ndarray, start: bool) -> np.ndarray:
         self._u_base, _ = self.base.predict(obs, None, np.array([start]), True)
-        return augment(obs, self._u_base)
+        return augment(
+            obs, self._u_base, self.config.error_gain, self._history, self._history_start
+        )
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         obs, info = self.env.reset(seed=seed, options=options)
@@ -140,13 +180,20 @@ class ResidualPolicy:
     Args:
         model: object with SB3's ``predict`` trained on :class:`ResidualWrapper` observations.
         config: the :class:`ResidualConfig` it was trained with.
+        env_kwargs: the observation options of its training env (``history``, ...).
     """
 
-    def __init__(self, model: Any, config: ResidualConfig) -> None:
+    def __init__(
+        self, model: Any, config: ResidualConfig, env_kwargs: dict[str, Any] | None = None
+    ) -> None:
         self.model = model
         self.config = config
         self.base = config.make_base()
-        self.env_kwargs: dict[str, Any] = dict(getattr(self.base, "env_kwargs", {}))
+        self.env_kwargs: dict[str, Any] = {
+            **(env_kwargs or {}),
+            **getattr(self.base, "env_kwargs", {}),
+        }
+        self._history, self._history_start = history_layout(self.env_kwargs)
 
     def reset(self) -> None:
         self.base.reset()
@@ -154,5 +201,6 @@ class ResidualPolicy:
     def predict(self, obs, state=None, episode_start=None, deterministic=True):
         obs = np.asarray(obs, dtype=np.float32)
         u_base, _ = self.base.predict(obs, None, episode_start, True)
-        a, state = self.model.predict(augment(obs, u_base), state, episode_start, deterministic)
+        x = augment(obs, u_base, self.config.error_gain, self._history, self._history_start)
+        a, state = self.model.predict(x, state, episode_start, deterministic)
         return combine(u_base, a, self.config.scale), state

@@ -49,7 +49,7 @@ class SB3Policy:
             from agents.residual import ResidualConfig, ResidualPolicy
 
             rc = ResidualConfig.from_dict(cfg["residual"])
-            self._residual = ResidualPolicy(self.model, rc)
+            self._residual = ResidualPolicy(self.model, rc, self.env_kwargs)
             self.name = name or f"{self.name} on {rc.base}"
 
     def describe(self) -> dict[str, Any]:

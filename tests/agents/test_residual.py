@@ -162,3 +162,35 @@ def test_learning_curves_share_a_panel_only_on_the_same_held_out_episodes():
     d = {"eval_env_id": "E", "eval_seeds": [2], "eval_env_kwargs": {}}
     assert _scenario_key(a) == _scenario_key(b)  # observation options do not change the task
     assert len({_scenario_key(x) for x in (a, c, d)}) == 3
+
+
+@pytest.mark.parametrize("kw", [KW, {"history": 2}, {"include_coil_resistance": True}])
+def test_magnified_errors_are_tanh_of_gain_times_error_of_each_measurement(kw):
+    gain = 50.0
+    env = ResidualWrapper(
+        gym.make("PneumoActuatorRandomized-v0", **kw), {"base": "fuzzy_i", "error_gain": gain}
+    )
+    n_plain = env.env.observation_space.shape[0]
+    history = kw.get("history", 0)
+    assert env.observation_space.shape == (n_plain + 2 + history,)
+    obs, _ = env.reset(seed=2)
+    for _ in range(40):
+        obs, *_ = env.step(np.zeros(1, np.float32))
+    plain = obs[:n_plain]
+    start = 4 + (2 if kw.get("include_coil_resistance") else 0)
+    measured = np.r_[plain[0], plain[start : start + history]]
+    np.testing.assert_allclose(obs[n_plain + 1 :], np.tanh(gain * (plain[1] - measured)), atol=1e-6)
+    assert obs[n_plain] == pytest.approx(env._u_base[0])
+    # the composed harness policy builds the same observation from the plain one
+    seen = []
+
+    class Spy(ZeroModel):
+        def predict(self, o, state=None, episode_start=None, deterministic=True):
+            seen.append(np.asarray(o))
+            return super().predict(o, state, episode_start, deterministic)
+
+    policy = ResidualPolicy(Spy(), env.config, kw)
+    policy.predict(plain, None, np.array([False]))
+    np.testing.assert_allclose(seen[0][n_plain + 1 :], obs[n_plain + 1 :], atol=1e-6)
+    with pytest.raises(ValueError, match="error_gain=-1"):
+        ResidualConfig(error_gain=-1)
