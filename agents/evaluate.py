@@ -103,9 +103,70 @@ def learning_curves(agent_dirs: list[str], baseline_names: list[str], path: Path
     plt.close(fig)
 
 
+COLUMNS = (
+    ("mean_rel_error_pct", "mean rel. error (4.1) [%]"),
+    ("max_rel_error_pct", "max rel. error (4.2) [%]"),
+    ("openings_supply", "openings supply"),
+    ("openings_exhaust", "openings exhaust"),
+    ("openings_total", "openings Σ"),
+)
+
+
+def tables(rows: list[dict[str, Any]]) -> tuple[str, list[dict[str, Any]]]:
+    """Markdown (one table per plant) and the aggregated rows (mean ± std over seeds)."""
+    from pneumo_env.evaluation.tables import aggregate, markdown_table
+
+    keys = tuple(k for k, _ in COLUMNS)
+    text, table_rows = "", []
+    for plant in ("nominal", "randomised"):
+        table = aggregate([r for r in rows if r["plant"] == plant], keys)
+        for row in table:
+            row["plant"] = plant
+        table_rows += table
+        text += f"\n## {plant} plant\n\n" + markdown_table(table, COLUMNS)
+    return text, table_rows
+
+
+def merge(dirs: list[Path], out: Path) -> str:
+    """One table from the ``per_seed.csv`` of several evaluation folders.
+
+    A row (policy, plant, seed) found in more than one folder (the baselines) must agree
+    to 1e-9 in every metric; it is kept once. Two different policies must not share a name.
+    """
+    from pneumo_env.evaluation.tables import write_csv
+
+    seen: dict[tuple[str, str, str], dict[str, Any]] = {}
+    for d in dirs:
+        for row in csv.DictReader((d / "per_seed.csv").open()):
+            key = (row["policy"], row["plant"], row["seed"])
+            metrics = {k: float(row[k]) for k, _ in COLUMNS}
+            if key in seen:
+                old = {k: float(seen[key][k]) for k, _ in COLUMNS}
+                if any(abs(old[k] - metrics[k]) > 1e-9 for k in metrics):
+                    raise ValueError(f"{d}: {key} differs from an earlier folder's row")
+                continue
+            seen[key] = {**row, **metrics}
+    rows = list(seen.values())
+    seeds = sorted({int(r["seed"]) for r in rows})
+    text, table_rows = tables(rows)
+    header = (
+        f"# Agents vs thesis controllers, driving case, seeds {seeds} (mean ± std over seeds)"
+        "\n\nMerged by `python -m agents.evaluate --merge "
+        f"{' '.join(map(str, dirs))} --out {out}` from the folders' own commands:\n\n"
+    )
+    for d in dirs:
+        first = (d / "comparison.md").read_text().split("Command: ", 1)[-1].splitlines()[0]
+        header += f"- `{d}`: {first}\n"
+    out.mkdir(parents=True, exist_ok=True)
+    write_csv(rows, out / "per_seed.csv")
+    write_csv(table_rows, out / "comparison.csv")
+    (out / "comparison.md").write_text(header + text)
+    return header + text
+
+
 def main(argv: list[str] | None = None) -> int:
     from pneumo_env.evaluation.scenarios import driving_case
-    from pneumo_env.evaluation.tables import aggregate, markdown_table, write_csv
+    from pneumo_env.evaluation.tables import write_csv
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--agents", nargs="*", default=list(DEFAULT_AGENTS), help="run folders")
@@ -113,17 +174,19 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seeds", nargs="*", type=int, default=[0, 1, 2, 3, 4])
     ap.add_argument("--duration", type=float, default=1800.0, help="seconds of the cycle")
     ap.add_argument("--out", type=Path, default=Path("results/agents"))
+    ap.add_argument(
+        "--merge",
+        nargs="+",
+        type=Path,
+        metavar="DIR",
+        help="only merge the per_seed.csv of earlier evaluation folders into one table",
+    )
     args = ap.parse_args(argv)
+    if args.merge:
+        print(merge(args.merge, args.out))
+        return 0
     args.out.mkdir(parents=True, exist_ok=True)
     policies = load_policies(args.agents, args.baselines)
-    columns = (
-        ("mean_rel_error_pct", "mean rel. error (4.1) [%]"),
-        ("max_rel_error_pct", "max rel. error (4.2) [%]"),
-        ("openings_supply", "openings supply"),
-        ("openings_exhaust", "openings exhaust"),
-        ("openings_total", "openings Σ"),
-    )
-    keys = tuple(k for k, _ in columns)
     rows: list[dict[str, Any]] = []
     text = (
         f"# Agents vs thesis controllers, driving case {args.duration:g} s, "
@@ -132,7 +195,6 @@ def main(argv: list[str] | None = None) -> int:
         f"--baselines {' '.join(args.baselines)} --seeds {' '.join(map(str, args.seeds))} "
         f"--duration {args.duration:g}`\n"
     )
-    table_rows: list[dict[str, Any]] = []
     for randomized in (False, True):
         r, _ = driving_case(
             policies,
@@ -142,12 +204,8 @@ def main(argv: list[str] | None = None) -> int:
             progress=True,
         )
         rows += r
-        plant = "randomised" if randomized else "nominal"
-        table = aggregate(r, keys)
-        for row in table:
-            row["plant"] = plant
-        table_rows += table
-        text += f"\n## {plant} plant\n\n" + markdown_table(table, columns)
+    body, table_rows = tables(rows)
+    text += body
     write_csv(rows, args.out / "per_seed.csv")
     write_csv(table_rows, args.out / "comparison.csv")
     (args.out / "comparison.md").write_text(text)

@@ -194,3 +194,35 @@ def test_magnified_errors_are_tanh_of_gain_times_error_of_each_measurement(kw):
     np.testing.assert_allclose(seen[0][n_plain + 1 :], obs[n_plain + 1 :], atol=1e-6)
     with pytest.raises(ValueError, match="error_gain=-1"):
         ResidualConfig(error_gain=-1)
+
+
+def test_merge_keeps_shared_baseline_rows_once_and_rejects_disagreeing_ones(tmp_path):
+    from agents.evaluate import COLUMNS, merge
+
+    def folder(name, rows):
+        d = tmp_path / name
+        d.mkdir()
+        keys = ["policy", "seed", "plant"] + [k for k, _ in COLUMNS]
+        lines = [",".join(keys)] + [",".join(str(r[k]) for k in keys) for r in rows]
+        (d / "per_seed.csv").write_text("\n".join(lines) + "\n")
+        (d / "comparison.md").write_text(f"# t\n\nCommand: `evaluate {name}`\n")
+        return d
+
+    def row(policy, seed, plant, err):
+        metrics = dict.fromkeys((k for k, _ in COLUMNS), 1.0)
+        return {
+            "policy": policy,
+            "seed": seed,
+            "plant": plant,
+            **metrics,
+            "mean_rel_error_pct": err,
+        }
+
+    a = folder("a", [row("pid", 0, "randomised", 0.4), row("A", 0, "randomised", 0.3)])
+    b = folder("b", [row("pid", 0, "randomised", 0.4), row("B", 0, "randomised", 0.2)])
+    text = merge([a, b], tmp_path / "out")
+    assert "`evaluate a`" in text and "`evaluate b`" in text
+    assert len((tmp_path / "out" / "per_seed.csv").read_text().splitlines()) == 4  # pid once
+    c = folder("c", [row("pid", 0, "randomised", 0.5)])
+    with pytest.raises(ValueError, match="differs"):
+        merge([a, c], tmp_path / "out2")
