@@ -33,8 +33,8 @@ def load_policies(agent_dirs: list[str], baseline_names: list[str]) -> list[Any]
 
     policies: list[Any] = [make_policy(n, None) for n in baseline_names]
     for d in agent_dirs:
-        if (Path(d) / "model.zip").exists():
-            policies.append(SB3Policy(d))
+        if Path(d).suffix == ".zip" or (Path(d) / "model.zip").exists():
+            policies.append(SB3Policy(d))  # a missing .zip raises FileNotFoundError
         else:
             print(f"skipping {d}: no model.zip")
     return policies
@@ -63,7 +63,7 @@ def learning_curves(agent_dirs: list[str], baseline_names: list[str], path: Path
 
     groups: dict[str, list[tuple[int, str, dict[str, Any]]]] = {}
     for i, d in enumerate(agent_dirs):
-        if not (Path(d) / "learning_curve.csv").exists():
+        if Path(d).suffix == ".zip" or not (Path(d) / "learning_curve.csv").exists():
             continue
         cfg = yaml.safe_load((Path(d) / "config.yaml").read_text())
         groups.setdefault(_scenario_key(cfg), []).append((i, d, cfg))
@@ -169,7 +169,12 @@ def main(argv: list[str] | None = None) -> int:
     from pneumo_env.evaluation.tables import write_csv
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--agents", nargs="*", default=list(DEFAULT_AGENTS), help="run folders")
+    ap.add_argument(
+        "--agents",
+        nargs="*",
+        default=list(DEFAULT_AGENTS),
+        help="run folders (their model.zip) or .zip models inside run folders",
+    )
     ap.add_argument("--baselines", nargs="*", default=list(DEFAULT_BASELINES))
     ap.add_argument("--seeds", nargs="*", type=int, default=[0, 1, 2, 3, 4])
     ap.add_argument("--duration", type=float, default=1800.0, help="seconds of the cycle")

@@ -3,9 +3,9 @@
 1. The plant: the thesis's Figure 5.6 experiment simulated (``fig5_6_fill_then_vent.png``),
    the chapter-5 properties measured on the nominal plant (``properties.md``) and the plant
    parameters used (``config.yaml``).
-2. The comparison: every thesis controller and every shipped trained agent (``runs/*/model.zip``)
-   on the 1800 s driving case, nominal and randomised (seeds 0-2), and the step tests, through
-   ``pneumo-env evaluate`` (``comparison/table.md``, CSVs, PNG plots, ``run.json``).
+2. The comparison: every thesis controller and the shipped trained agents of
+   :data:`DEMO_AGENTS` (PPO, SAC, the best residual agent) on the 1800 s driving case, nominal
+   and randomised (seeds 0-2), and the step tests, through ``pneumo-env evaluate`` (``comparison/table.md``, CSVs, PNG plots, ``run.json``).
 """
 
 from __future__ import annotations
@@ -143,9 +143,14 @@ COMPARISON_POLICIES = (
 )
 
 
-def shipped_agents(root: Path = Path("runs")) -> list[str]:
-    """``agent:<dir>`` for every trained agent shipped under ``runs/``."""
-    return [f"agent:{d}" for d in sorted(root.glob("*")) if (d / "model.zip").exists()]
+DEMO_AGENTS = ("ppo_randomized", "sac_randomized", "ppo_residual_fuzzy")
+"""The shipped agents the demo compares: PPO and SAC from scratch and the best residual agent
+(README "RL agents"). Every run under ``runs/`` is scored by ``python -m agents.evaluate``."""
+
+
+def shipped_agents(root: Path = Path("runs"), names: tuple[str, ...] = DEMO_AGENTS) -> list[str]:
+    """``agent:<dir>`` for each of ``names`` shipped under ``root`` (with a ``model.zip``)."""
+    return [f"agent:{root / n}" for n in names if (root / n / "model.zip").exists()]
 
 
 def run_comparison(out: Path, quick: bool = False) -> Path:

@@ -18,6 +18,19 @@ def test_demo_quick_writes_plot_properties_and_comparison(tmp_path, monkeypatch)
         assert f"| {name} |" in table
 
 
+def test_every_demo_agent_is_shipped_with_its_model_and_config():
+    """The demo skips a missing run silently only outside the repo; here all must exist."""
+    from pathlib import Path
+
+    from pneumo_env.demo import DEMO_AGENTS, shipped_agents
+
+    root = Path(__file__).resolve().parents[1] / "runs"
+    assert shipped_agents(root) == [f"agent:{root / n}" for n in DEMO_AGENTS]
+    for n in DEMO_AGENTS:
+        assert (root / n / "config.yaml").exists()
+    assert shipped_agents(root, ("no_such_run",)) == []
+
+
 def test_evaluate_is_forwarded_with_its_own_parser(capsys):
     with pytest.raises(SystemExit) as err:
         main(["evaluate", "--help"])

@@ -20,15 +20,20 @@ class SB3Policy:
     """``predict`` of a trained agent plus the env options it was trained with.
 
     Args:
-        run_dir: a run folder of ``agents/train.py`` (``model.zip`` and ``config.yaml``).
-        name: label in tables (default: algorithm and run name, e.g. ``PPO (ppo_randomized)``).
+        run_dir: a run folder of ``agents/train.py`` (``model.zip`` and ``config.yaml``), or
+            a ``.zip`` model inside one (e.g. ``runs/x/best_model.zip``, the held-out best).
+        name: label in tables (default: algorithm and run name, e.g. ``PPO (ppo_randomized)``,
+            with the file's stem appended for a model other than ``model.zip``).
     """
 
     def __init__(self, run_dir: str | Path, name: str | None = None) -> None:
         from stable_baselines3 import PPO, SAC
 
         run_dir = Path(run_dir)
-        model_file = run_dir / "model.zip"
+        if run_dir.suffix == ".zip":
+            model_file, run_dir = run_dir, run_dir.parent
+        else:
+            model_file = run_dir / "model.zip"
         if not model_file.exists():
             raise FileNotFoundError(f"no trained model at {model_file}")
         cfg = yaml.safe_load((run_dir / "config.yaml").read_text())
@@ -38,7 +43,10 @@ class SB3Policy:
                 f"{run_dir}/config.yaml: algo={cfg.get('algo')!r} not in {list(algos)}"
             )
         self.model = algos[cfg["algo"]].load(model_file, device="cpu")
-        self.name = name or f"{cfg['algo'].upper()} ({cfg.get('name', run_dir.name)})"
+        label = cfg.get("name", run_dir.name)
+        if model_file.name != "model.zip":
+            label += f", {model_file.stem}"
+        self.name = name or f"{cfg['algo'].upper()} ({label})"
         trained = cfg.get("eval_env_kwargs") or {}
         self.env_kwargs: dict[str, Any] = {
             k: v for k, v in trained.items() if k in POLICY_ENV_KWARGS

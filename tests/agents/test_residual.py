@@ -134,6 +134,11 @@ def test_short_residual_training_saves_loads_and_evaluates_like_training(tmp_pat
     assert policy.name == "PPO (res) on p_feedforward"
     # what the policy observes travels with it; the training episode length does not
     assert policy.env_kwargs == {"history": 4, "include_coil_resistance": True}
+    best = SB3Policy(run / "best_model.zip")  # the held-out best, same run folder
+    assert best.name == "PPO (res, best_model) on p_feedforward"
+    assert best.env_kwargs == policy.env_kwargs
+    with pytest.raises(FileNotFoundError, match="nope.zip"):
+        SB3Policy(run / "nope.zip")
     from agents.evaluate import learning_curves
 
     learning_curves([str(run)], ["pid"], tmp_path / "curves.png")
