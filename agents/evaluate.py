@@ -4,6 +4,7 @@ Usage::
 
     python -m agents.evaluate                       # shipped agents, 5 seeds, both plants
     python -m agents.evaluate --seeds 0 1 --duration 300 --out results/agents_quick
+    python -m agents.evaluate --curves-only --agents runs/a runs/b --out docs/figures
 
 Scores every policy with the evaluation harness of :mod:`pneumo_env.evaluation` (the same
 code scores the classic controllers and the agents) on the nominal and on the randomised
@@ -71,13 +72,17 @@ def learning_curves(agent_dirs: list[str], baseline_names: list[str], path: Path
         return
     fig, axes = plt.subplots(len(groups), 1, figsize=(8, 4.2 * len(groups)), squeeze=False)
     for ax, runs in zip(axes[:, 0], groups.values(), strict=True):
+        shown: list[float] = []  # what sets the y range: baselines and curves after step 0
         for i, d, cfg in runs:
             rows = list(csv.DictReader((Path(d) / "learning_curve.csv").open()))
             x = [float(r["timesteps"]) for r in rows]
             y = [float(r["return_mean"]) for r in rows]
             s = [float(r["return_std"]) for r in rows]
             label = f"{cfg['algo'].upper()} ({cfg['name']})"
+            if cfg.get("residual"):
+                label += f" on {cfg['residual']['base']}"
             ax.errorbar(x, y, yerr=s, marker="o", ms=3, capsize=2, color=f"C{i}", label=label)
+            shown += y[1:]
         cfg = runs[0][2]
         for j, name in enumerate(baseline_names):
             policy = make_policy(name, None)
@@ -89,9 +94,15 @@ def learning_curves(agent_dirs: list[str], baseline_names: list[str], path: Path
             )
             level = evaluate(policy, tc)["return_mean"]
             ax.axhline(level, ls="--", color=f"C{len(agent_dirs) + j}", label=f"{name}")
-        ref = (cfg.get("eval_env_kwargs") or {}).get("reference", "random steps")
+            shown.append(level)
+        lo, hi = min(shown), max(shown)
+        pad = 0.15 * (hi - lo) + 1e-9
+        ax.set_ylim(lo - pad, hi + pad)  # an untrained first evaluation may fall below
+        task = yaml.safe_load(_scenario_key(cfg))
+        extra = ", ".join(f"{k}={v}" for k, v in task.items() if k not in ("id", "seeds"))
         ax.set_title(
-            f"held-out {cfg['eval_env_id']}, seeds {cfg['eval_seeds'][0]}…, reference: {ref}",
+            f"held-out {cfg['eval_env_id']}, seeds {cfg['eval_seeds'][0]}…"
+            f"{cfg['eval_seeds'][-1]}, {extra or 'reference: random steps, default reward'}",
             fontsize=9,
         )
         ax.set_xlabel("environment steps")
@@ -186,7 +197,17 @@ def main(argv: list[str] | None = None) -> int:
         metavar="DIR",
         help="only merge the per_seed.csv of earlier evaluation folders into one table",
     )
+    ap.add_argument(
+        "--curves-only",
+        action="store_true",
+        help="only draw learning_curves.png of the --agents (with the baselines' levels) in --out",
+    )
     args = ap.parse_args(argv)
+    if args.curves_only:
+        args.out.mkdir(parents=True, exist_ok=True)
+        learning_curves(args.agents, args.baselines, args.out / "learning_curves.png")
+        print(f"wrote {args.out / 'learning_curves.png'}")
+        return 0
     if args.merge:
         print(merge(args.merge, args.out))
         return 0

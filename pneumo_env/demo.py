@@ -5,7 +5,8 @@
    parameters used (``config.yaml``).
 2. The comparison: every thesis controller and the shipped trained agents of
    :data:`DEMO_AGENTS` (PPO, SAC, the best residual agent) on the 1800 s driving case, nominal
-   and randomised (seeds 0-2), and the step tests, through ``pneumo-env evaluate`` (``comparison/table.md``, CSVs, PNG plots, ``run.json``).
+   and randomised (seeds 0-2), and the step tests, through ``pneumo-env evaluate``
+   (``comparison/table.md``, CSVs, PNG plots, ``run.json``).
 """
 
 from __future__ import annotations
