@@ -123,8 +123,28 @@ COLUMNS = (
 )
 
 
+def per_seed_table(rows: list[dict[str, Any]], key: str, label: str) -> str:
+    """One metric, one row per policy and one column per seed (blank: not evaluated)."""
+    from pneumo_env.evaluation.tables import _fmt
+
+    seeds = sorted({int(r["seed"]) for r in rows})
+    cells: dict[str, dict[int, float]] = {}
+    for r in rows:
+        cells.setdefault(r["policy"], {})[int(r["seed"])] = float(r[key])
+    lines = [
+        f"| {label} | " + " | ".join(f"seed {s}" for s in seeds) + " |",
+        "|---" * (len(seeds) + 1) + "|",
+    ]
+    for policy, by_seed in cells.items():
+        row = [_fmt(by_seed[s]) if s in by_seed else "" for s in seeds]
+        lines.append(f"| {policy} | " + " | ".join(row) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def tables(rows: list[dict[str, Any]]) -> tuple[str, list[dict[str, Any]]]:
-    """Markdown (one table per plant) and the aggregated rows (mean ± std over seeds)."""
+    """Markdown (one table per plant, with the number of seeds behind each row, then the
+    randomised plant's error and openings seed by seed) and the aggregated rows (mean ±
+    population std over seeds)."""
     from pneumo_env.evaluation.tables import aggregate, markdown_table
 
     keys = tuple(k for k, _ in COLUMNS)
@@ -134,7 +154,12 @@ def tables(rows: list[dict[str, Any]]) -> tuple[str, list[dict[str, Any]]]:
         for row in table:
             row["plant"] = plant
         table_rows += table
-        text += f"\n## {plant} plant\n\n" + markdown_table(table, COLUMNS)
+        text += f"\n## {plant} plant\n\n" + markdown_table(table, (("runs", "seeds"), *COLUMNS))
+    randomised = [r for r in rows if r["plant"] == "randomised"]
+    if randomised:
+        text += "\n## randomised plant, seed by seed\n\n"
+        text += per_seed_table(randomised, "mean_rel_error_pct", "mean rel. error (4.1) [%]")
+        text += "\n" + per_seed_table(randomised, "openings_total", "openings Σ")
     return text, table_rows
 
 

@@ -228,6 +228,12 @@ def test_merge_keeps_shared_baseline_rows_once_and_rejects_disagreeing_ones(tmp_
     text = merge([a, b], tmp_path / "out")
     assert "`evaluate a`" in text and "`evaluate b`" in text
     assert len((tmp_path / "out" / "per_seed.csv").read_text().splitlines()) == 4  # pid once
+    # policies scored on different seeds: the table says how many, the per-seed rows which
+    d = folder("d", [row("pid", 1, "randomised", 0.6), row("A", 1, "randomised", 0.1)])
+    text = merge([a, b, d], tmp_path / "out3")
+    assert "| pid | 2 | 0.5 ± 0.1 |" in text and "| B | 1 | 0.2 |" in text
+    assert "| mean rel. error (4.1) [%] | seed 0 | seed 1 |" in text
+    assert "| B | 0.2 |  |" in text  # B has no seed-1 episode
     c = folder("c", [row("pid", 0, "randomised", 0.5)])
     with pytest.raises(ValueError, match="differs"):
         merge([a, c], tmp_path / "out2")
