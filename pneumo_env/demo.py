@@ -144,7 +144,7 @@ COMPARISON_POLICIES = (
 )
 
 
-DEMO_AGENTS = ("ppo_randomized", "sac_randomized", "ppo_residual_fuzzy")
+DEMO_AGENTS = ("ppo_randomized", "sac_randomized", "ppo_residual_fuzzy_mix_accurate")
 """The shipped agents the demo compares: PPO and SAC from scratch and the best residual agent
 (README "RL agents"). Every run under ``runs/`` is scored by ``python -m agents.evaluate``."""
 

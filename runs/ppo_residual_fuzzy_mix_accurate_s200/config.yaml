@@ -1,0 +1,57 @@
+name: ppo_residual_fuzzy_mix_accurate_s200
+algo: ppo
+env_id: PneumoActuatorRandomized-v0
+env_kwargs:
+  history: 4
+  include_coil_resistance: true
+  opening_weight: 0.02
+  reference:
+    type: mixture
+    generators:
+    - type: random_steps
+    - type: driving_case
+      random_start: true
+n_envs: 4
+total_timesteps: 3000000
+seed: 200
+normalize_obs: false
+eval_env_id: PneumoActuatorRandomized-v0
+eval_env_kwargs:
+  history: 4
+  include_coil_resistance: true
+  opening_weight: 0.02
+eval_seeds:
+- 10000
+- 10001
+- 10002
+- 10003
+- 10004
+eval_every: 100000
+checkpoint_every: 500000
+algo_kwargs:
+  learning_rate: 0.0001
+  n_steps: 1024
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.0
+  vf_coef: 0.5
+  max_grad_norm: 0.5
+policy_kwargs:
+  net_arch:
+  - 64
+  - 64
+  log_std_init: -1.5
+out_dir: runs
+progress_bar: false
+residual:
+  base: fuzzy_i
+  scale: 0.2
+_provenance:
+  train_wall_s: 942.4
+  num_timesteps: 3002368
+  stable_baselines3: 2.9.2
+  torch: 2.13.0+cpu
+  numpy: 2.4.6
