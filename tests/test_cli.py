@@ -57,4 +57,4 @@ def test_evaluate_scores_a_shipped_agent_next_to_a_controller(tmp_path):
             "--duration", "20", "--no-progress", "--no-plots", "--out", str(out)]
     assert main(argv) == 0
     table = (out / "table.md").read_text()
-    assert "| pid |" in table and "| SAC |" in table
+    assert "| pid |" in table and "| SAC (sac_randomized) |" in table
