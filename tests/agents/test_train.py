@@ -41,10 +41,21 @@ def _short(algo, tmp_path, name, seed=0):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("algo", ["ppo", "sac"])
-def test_short_training_saves_loads_and_reproduces(algo, tmp_path):
+def test_short_training_saves_loads_and_reproduces(algo, tmp_path, monkeypatch):
+    from pathlib import Path
+
     from stable_baselines3 import PPO, SAC
 
     cls = {"ppo": PPO, "sac": SAC}[algo]
+    trained = {}  # the in-memory model at the moment train() saves the final model.zip
+    save = cls.save
+
+    def spy(self, path, *args, **kwargs):
+        if Path(path).name in ("model", "model.zip"):
+            trained["model"] = self
+        return save(self, path, *args, **kwargs)
+
+    monkeypatch.setattr(cls, "save", spy)
     run = train(_short(algo, tmp_path, "a"))
     for f in (
         "model.zip",
@@ -59,6 +70,8 @@ def test_short_training_saves_loads_and_reproduces(algo, tmp_path):
     obs = np.random.default_rng(0).uniform(-0.2, 1.0, (16, model.observation_space.shape[0]))
     obs = obs.astype(np.float32)
     a1, _ = model.predict(obs, deterministic=True)
+    a0, _ = trained["model"].predict(obs, deterministic=True)
+    np.testing.assert_array_equal(a1, a0)  # loaded == the model that was saved
     again = cls.load(run / "model.zip", device="cpu")
     a2, _ = again.predict(obs, deterministic=True)
     np.testing.assert_array_equal(a1, a2)
