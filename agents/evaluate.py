@@ -41,7 +41,7 @@ def load_policies(agent_dirs: list[str], baseline_names: list[str]) -> list[Any]
     return policies
 
 
-def _scenario_key(cfg: dict[str, Any]) -> str:
+def scenario_key(cfg: dict[str, Any]) -> str:
     """The held-out evaluation a run's curve is on (its env ID and non-observation options)."""
     from pneumo_env.evaluation.sb3_policy import POLICY_ENV_KWARGS
 
@@ -49,6 +49,28 @@ def _scenario_key(cfg: dict[str, Any]) -> str:
     for k in POLICY_ENV_KWARGS:
         kw.pop(k, None)
     return yaml.safe_dump({"id": cfg["eval_env_id"], "seeds": cfg["eval_seeds"], **kw})
+
+
+def read_curve(run_dir: str | Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A run's ``learning_curve.csv``: environment steps, held-out return mean and std."""
+    rows = list(csv.DictReader((Path(run_dir) / "learning_curve.csv").open()))
+    steps = np.array([float(r["timesteps"]) for r in rows])
+    mean = np.array([float(r["return_mean"]) for r in rows])
+    std = np.array([float(r["return_std"]) for r in rows])
+    return steps, mean, std
+
+
+def baseline_level(name: str, cfg: dict[str, Any]) -> float:
+    """A baseline's mean return on the held-out episodes of a run's ``config.yaml``."""
+    from agents.train import TrainConfig, evaluate
+    from baselines import make_policy
+
+    policy = make_policy(name, None)
+    kwargs = {**(cfg.get("eval_env_kwargs") or {}), **getattr(policy, "env_kwargs", {})}
+    tc = TrainConfig(
+        eval_env_id=cfg["eval_env_id"], eval_seeds=list(cfg["eval_seeds"]), eval_env_kwargs=kwargs
+    )
+    return float(evaluate(policy, tc)["return_mean"])
 
 
 def learning_curves(agent_dirs: list[str], baseline_names: list[str], path: Path) -> None:
@@ -59,46 +81,33 @@ def learning_curves(agent_dirs: list[str], baseline_names: list[str], path: Path
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from agents.train import TrainConfig, evaluate
-    from baselines import make_policy
-
     groups: dict[str, list[tuple[int, str, dict[str, Any]]]] = {}
     for i, d in enumerate(agent_dirs):
         if Path(d).suffix == ".zip" or not (Path(d) / "learning_curve.csv").exists():
             continue
         cfg = yaml.safe_load((Path(d) / "config.yaml").read_text())
-        groups.setdefault(_scenario_key(cfg), []).append((i, d, cfg))
+        groups.setdefault(scenario_key(cfg), []).append((i, d, cfg))
     if not groups:
         return
     fig, axes = plt.subplots(len(groups), 1, figsize=(8, 4.2 * len(groups)), squeeze=False)
     for ax, runs in zip(axes[:, 0], groups.values(), strict=True):
         shown: list[float] = []  # what sets the y range: baselines and curves after step 0
         for i, d, cfg in runs:
-            rows = list(csv.DictReader((Path(d) / "learning_curve.csv").open()))
-            x = [float(r["timesteps"]) for r in rows]
-            y = [float(r["return_mean"]) for r in rows]
-            s = [float(r["return_std"]) for r in rows]
+            x, y, s = read_curve(d)
             label = f"{cfg['algo'].upper()} ({cfg['name']})"
             if cfg.get("residual"):
                 label += f" on {cfg['residual']['base']}"
             ax.errorbar(x, y, yerr=s, marker="o", ms=3, capsize=2, color=f"C{i}", label=label)
-            shown += y[1:]
+            shown += y[1:].tolist()
         cfg = runs[0][2]
         for j, name in enumerate(baseline_names):
-            policy = make_policy(name, None)
-            kwargs = {**cfg.get("eval_env_kwargs", {}), **getattr(policy, "env_kwargs", {})}
-            tc = TrainConfig(
-                eval_env_id=cfg["eval_env_id"],
-                eval_seeds=list(cfg["eval_seeds"]),
-                eval_env_kwargs=kwargs,
-            )
-            level = evaluate(policy, tc)["return_mean"]
+            level = baseline_level(name, cfg)
             ax.axhline(level, ls="--", color=f"C{len(agent_dirs) + j}", label=f"{name}")
             shown.append(level)
         lo, hi = min(shown), max(shown)
         pad = 0.15 * (hi - lo) + 1e-9
         ax.set_ylim(lo - pad, hi + pad)  # an untrained first evaluation may fall below
-        task = yaml.safe_load(_scenario_key(cfg))
+        task = yaml.safe_load(scenario_key(cfg))
         extra = ", ".join(f"{k}={v}" for k, v in task.items() if k not in ("id", "seeds"))
         ax.set_title(
             f"held-out {cfg['eval_env_id']}, seeds {cfg['eval_seeds'][0]}…"

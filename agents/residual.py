@@ -26,6 +26,8 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from baselines.base import OBS_POSITION, OBS_REFERENCE
+
 
 @dataclass(frozen=True)
 class ResidualConfig:
@@ -86,8 +88,9 @@ def augment(
     u = np.asarray(u_base, dtype=np.float32).reshape(*obs.shape[:-1], 1)
     parts = [obs, u]
     if error_gain > 0.0:
-        r = obs[..., 1:2]
-        y = np.concatenate([obs[..., 0:1], obs[..., history_start : history_start + history]], -1)
+        r = obs[..., OBS_REFERENCE : OBS_REFERENCE + 1]
+        now = obs[..., OBS_POSITION : OBS_POSITION + 1]
+        y = np.concatenate([now, obs[..., history_start : history_start + history]], -1)
         parts.append(np.tanh(error_gain * (r - y)).astype(np.float32))
     return np.concatenate(parts, axis=-1)
 
@@ -99,10 +102,11 @@ def history_layout(env_kwargs_or_env: Any) -> tuple[int, int]:
         if isinstance(env_kwargs_or_env, dict)
         else lambda k, d: getattr(env_kwargs_or_env, k, d)
     )
-    history = int(get("history", 0))
+    from pneumo_env.envs.observation import history_start
+
     action_dim = 2 if get("action_mode", "signed") == "two_channel" else 1
-    start = 3 + action_dim + (2 if get("include_coil_resistance", False) else 0)
-    return history, start
+    start = history_start(action_dim, bool(get("include_coil_resistance", False)))
+    return int(get("history", 0)), start
 
 
 def combine(u_base: np.ndarray, action: np.ndarray, scale: float) -> np.ndarray:

@@ -15,20 +15,14 @@ the table says which episodes each run was scored on.
 from __future__ import annotations
 
 import argparse
-import csv
 from pathlib import Path
 
 import numpy as np
 import yaml
 
+from agents.evaluate import baseline_level, read_curve, scenario_key
+
 CHECKPOINTS = (0, 100_000, 250_000, 500_000, 1_000_000, 2_000_000, 3_000_000)
-
-
-def read_curve(run_dir: str | Path) -> tuple[np.ndarray, np.ndarray]:
-    rows = list(csv.DictReader((Path(run_dir) / "learning_curve.csv").open()))
-    steps = np.array([float(r["timesteps"]) for r in rows])
-    returns = np.array([float(r["return_mean"]) for r in rows])
-    return steps, returns
 
 
 def return_at(steps: np.ndarray, returns: np.ndarray, n: float) -> float | None:
@@ -43,18 +37,6 @@ def first_reaching(steps: np.ndarray, returns: np.ndarray, level: float) -> floa
     return float(steps[hit[0]]) if hit.size else None
 
 
-def baseline_level(name: str, cfg: dict) -> float:
-    from agents.train import TrainConfig, evaluate
-    from baselines import make_policy
-
-    policy = make_policy(name, None)
-    kwargs = {**(cfg.get("eval_env_kwargs") or {}), **getattr(policy, "env_kwargs", {})}
-    tc = TrainConfig(
-        eval_env_id=cfg["eval_env_id"], eval_seeds=list(cfg["eval_seeds"]), eval_env_kwargs=kwargs
-    )
-    return float(evaluate(policy, tc)["return_mean"])
-
-
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("runs", nargs="+", help="run folders with learning_curve.csv")
@@ -64,27 +46,28 @@ def main(argv: list[str] | None = None) -> int:
     head += [f"return @ {n / 1e6:g}M" for n in CHECKPOINTS] + ["best"]
     head += [f"steps to {name}" for name in args.levels]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    levels_cache: dict[str, dict[str, float]] = {}
+    levels_cache: dict[str, tuple[str, dict[str, float]]] = {}
     for d in args.runs:
         cfg = yaml.safe_load((Path(d) / "config.yaml").read_text())
-        steps, returns = read_curve(d)
+        steps, returns, _ = read_curve(d)
         kw = cfg.get("eval_env_kwargs") or {}
         episodes = f"{cfg['eval_env_id']} {kw.get('reference', 'random_steps')}"
         if kw.get("opening_weight") is not None:
             episodes += f", w_open {kw['opening_weight']}"
-        if episodes not in levels_cache:
-            levels_cache[episodes] = {n: baseline_level(n, cfg) for n in args.levels}
+        key = scenario_key(cfg)  # the levels belong to the whole task, not only its label
+        if key not in levels_cache:
+            levels_cache[key] = (episodes, {n: baseline_level(n, cfg) for n in args.levels})
         cells = [cfg["name"], (cfg.get("residual") or {}).get("base", "—"), episodes]
         for n in CHECKPOINTS:
             v = return_at(steps, returns, n)
             cells.append("" if v is None else f"{v:.1f}")
         cells.append(f"{returns.max():.1f}")
         for name in args.levels:
-            s = first_reaching(steps, returns, levels_cache[episodes][name])
+            s = first_reaching(steps, returns, levels_cache[key][1][name])
             cells.append("never" if s is None else f"{s / 1e3:.0f}k")
         lines.append("| " + " | ".join(cells) + " |")
     lines.append("")
-    for episodes, levels in levels_cache.items():
+    for episodes, levels in levels_cache.values():
         parts = ", ".join(f"{n} {v:.1f}" for n, v in levels.items())
         lines.append(f"Baseline returns on {episodes}: {parts}.")
     print("\n".join(lines))

@@ -32,6 +32,12 @@ def observation_bounds(
     return np.array(low, np.float32), np.array(high, np.float32)
 
 
+def history_start(action_dim: int, include_coil_resistance: bool) -> int:
+    """Index of the first history entry (the measured position of step t−1) in the layout of
+    :func:`observation_bounds`: position, reference, error, previous action, coil pair."""
+    return 3 + action_dim + (2 if include_coil_resistance else 0)
+
+
 def privileged_constants(b: PlantParams) -> tuple[float, ...]:
     """(P_atm, P_sup − P_atm, stroke, period, supply and exhaust plunger stroke, V/R_0 of each)."""
     return (

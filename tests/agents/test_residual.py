@@ -159,14 +159,14 @@ def test_short_residual_training_saves_loads_and_evaluates_like_training(tmp_pat
 
 
 def test_learning_curves_share_a_panel_only_on_the_same_held_out_episodes():
-    from agents.evaluate import _scenario_key
+    from agents.evaluate import scenario_key
 
     a = {"eval_env_id": "E", "eval_seeds": [1], "eval_env_kwargs": {"history": 4}}
     b = {"eval_env_id": "E", "eval_seeds": [1], "eval_env_kwargs": {"privileged": True}}
     c = {"eval_env_id": "E", "eval_seeds": [1], "eval_env_kwargs": {"reference": "sine"}}
     d = {"eval_env_id": "E", "eval_seeds": [2], "eval_env_kwargs": {}}
-    assert _scenario_key(a) == _scenario_key(b)  # observation options do not change the task
-    assert len({_scenario_key(x) for x in (a, c, d)}) == 3
+    assert scenario_key(a) == scenario_key(b)  # observation options do not change the task
+    assert len({scenario_key(x) for x in (a, c, d)}) == 3
 
 
 @pytest.mark.parametrize("kw", [KW, {"history": 2}, {"include_coil_resistance": True}])

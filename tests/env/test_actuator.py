@@ -167,6 +167,28 @@ def test_history_shifts() -> None:
     np.testing.assert_allclose(obs[6:8], [-0.25, 0.5])  # actions t-2, t-3
 
 
+@pytest.mark.parametrize(
+    "kw",
+    [
+        {},
+        {"include_coil_resistance": True},
+        {"action_mode": "two_channel"},
+        {"action_mode": "two_channel", "include_coil_resistance": True},
+    ],
+)
+def test_history_start_indexes_the_previous_measured_position(kw) -> None:
+    from pneumo_env.envs.observation import history_start
+
+    env = PneumoActuatorEnv(history=3, sensor_noise_std=0.01, **kw)
+    start = history_start(env.action_space.shape[0], kw.get("include_coil_resistance", False))
+    np.testing.assert_array_equal(env.observation_space.low[start : start + 3], -0.25)
+    obs, _ = env.reset(seed=1)
+    for _ in range(4):
+        prev = obs[0]
+        obs, *_ = env.step(env.action_space.high * 0.6)
+        assert obs[start] == prev  # the noisy measurement of step t-1, bit for bit
+
+
 def test_reset_options() -> None:
     env = PneumoActuatorEnv()
     obs, _ = env.reset(seed=0, options={"initial_position": 0.25, "reference": [0.6] * 10})
