@@ -40,8 +40,10 @@ def main() -> None:
             t_fast += r["seconds_fast"]
             t_ref += r["seconds_ref"]
             n += args.periods
-        print(f"| {name} | {worst:.1e} ({arg}) | {same} | {t_fast / n * 1e6:.0f} | "
-              f"{t_ref / t_fast:.0f} |")
+        print(
+            f"| {name} | {worst:.1e} ({arg}) | {same} | {t_fast / n * 1e6:.0f} | "
+            f"{t_ref / t_fast:.0f} |"
+        )
     print(f"\n{args.seeds} seeds x {args.periods} periods per case, seeds 0..{args.seeds - 1}")
 
 

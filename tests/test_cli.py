@@ -53,8 +53,21 @@ def test_evaluate_scores_a_shipped_agent_next_to_a_controller(tmp_path):
     if not (run / "model.zip").exists():
         pytest.skip("no shipped SAC agent")
     out = tmp_path / "ev"
-    argv = ["evaluate", "--policies", "pid", f"agent:{run}", "--scenarios", "driving", "steps",
-            "--duration", "20", "--no-progress", "--no-plots", "--out", str(out)]
+    argv = [
+        "evaluate",
+        "--policies",
+        "pid",
+        f"agent:{run}",
+        "--scenarios",
+        "driving",
+        "steps",
+        "--duration",
+        "20",
+        "--no-progress",
+        "--no-plots",
+        "--out",
+        str(out),
+    ]
     assert main(argv) == 0
     table = (out / "table.md").read_text()
     assert "| pid |" in table and "| SAC (sac_randomized) |" in table

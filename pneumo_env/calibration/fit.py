@@ -90,8 +90,9 @@ class FitOptions:
         valid = {f.name for f in fields(cls)}
         unknown = set(data) - valid
         if unknown:
-            raise ValueError(f"FitOptions has no field {sorted(unknown)[0]!r}; valid fields: "
-                             f"{sorted(valid)}")
+            raise ValueError(
+                f"FitOptions has no field {sorted(unknown)[0]!r}; valid fields: {sorted(valid)}"
+            )
         data = dict(data)
         if isinstance(data.get("names"), str):
             data["names"] = (data["names"],)
@@ -138,11 +139,8 @@ class FitResult:
                 "std": float(s),
                 "rel_std": float(s / v) if v else math.nan,
             }
-            for n, b, v, s in zip(
-                self.names, self.base_values, self.values, self.std, strict=True
-            )
+            for n, b, v, s in zip(self.names, self.base_values, self.values, self.std, strict=True)
         ]
-
 
     def derived(self) -> list[dict]:
         """Identifiable combinations with their standard errors (delta method on θ).
@@ -153,17 +151,26 @@ class FitResult:
         """
         out = []
         idx = {n: j for j, n in enumerate(self.names)}
-        for a, x in (("pole_area_m2", "air_gap_m"),
-                     ("supply.pole_area_m2", "supply.air_gap_m"),
-                     ("exhaust.pole_area_m2", "exhaust.air_gap_m")):
+        for a, x in (
+            ("pole_area_m2", "air_gap_m"),
+            ("supply.pole_area_m2", "supply.air_gap_m"),
+            ("exhaust.pole_area_m2", "exhaust.air_gap_m"),
+        ):
             if a in idx and x in idx:
                 c = np.zeros(len(self.names))
                 c[idx[a]], c[idx[x]] = 1.0, -2.0
                 v = self.values[idx[a]] / self.values[idx[x]] ** 2
                 rel = math.sqrt(max(float(c @ self.cov_theta @ c), 0.0))
                 prefix = a.split(".")[0] + "." if "." in a else ""
-                out.append({"name": f"{prefix}pole_area_m2/air_gap_m^2", "unit": "-",
-                            "fitted": v, "std": v * rel, "rel_std": rel})
+                out.append(
+                    {
+                        "name": f"{prefix}pole_area_m2/air_gap_m^2",
+                        "unit": "-",
+                        "fitted": v,
+                        "std": v * rel,
+                        "rel_std": rel,
+                    }
+                )
         return out
 
 
@@ -235,8 +242,9 @@ class LogResiduals:
             return np.full(self.n, self.base.cylinder.stroke_m)
         r = self.log.position_m - states[:, L.X_CYL]
         if self.use_pressure:
-            r = np.concatenate([r, (self.log.pressure_pa - states[:, L.P_CYL])
-                                * self.pressure_weight])
+            r = np.concatenate(
+                [r, (self.log.pressure_pa - states[:, L.P_CYL]) * self.pressure_weight]
+            )
         return r
 
 
@@ -298,12 +306,24 @@ def calibrate(log: BenchLog, base: PlantParams, options: FitOptions | None = Non
         r = x0
         for step in (opt.coarse_diff_step, opt.diff_step):
             r = least_squares(
-                res_fn, getattr(r, "x", r), jac=partial(res_fn.jacobian, step=step, lo=lo, hi=hi),
-                bounds=(lo, hi), method="trf", x_scale=1.0, max_nfev=opt.max_nfev,
-                ftol=opt.tolerance, xtol=opt.tolerance,
+                res_fn,
+                getattr(r, "x", r),
+                jac=partial(res_fn.jacobian, step=step, lo=lo, hi=hi),
+                bounds=(lo, hi),
+                method="trf",
+                x_scale=1.0,
+                max_nfev=opt.max_nfev,
+                ftol=opt.tolerance,
+                xtol=opt.tolerance,
             )
-        summary.append({"start": x0.tolist(), "cost": float(r.cost), "status": int(r.status),
-                        "nfev": int(r.nfev)})
+        summary.append(
+            {
+                "start": x0.tolist(),
+                "cost": float(r.cost),
+                "status": int(r.status),
+                "nfev": int(r.nfev),
+            }
+        )
         # a converged start beats any that ran out of evaluations; then the lower cost
         key = (r.status <= 0 or not math.isfinite(r.cost), r.cost)
         if best is None or key < best_key:
@@ -313,8 +333,9 @@ def calibrate(log: BenchLog, base: PlantParams, options: FitOptions | None = Non
     base_v = fp.base_values(base, fit)
     vals = base_v * np.exp(theta)
     std = vals * np.sqrt(np.clip(np.diag(cov), 0.0, None))
-    at_bound = [p.name for p, t, a, b in zip(fit, theta, lo, hi, strict=True)
-                if min(t - a, b - t) < 1e-6]
+    at_bound = [
+        p.name for p, t, a, b in zip(fit, theta, lo, hi, strict=True) if min(t - a, b - t) < 1e-6
+    ]
     converged = bool(best.status > 0 and math.isfinite(best.cost))
     return FitResult(
         params=res_fn.params(theta),

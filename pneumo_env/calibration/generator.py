@@ -128,12 +128,16 @@ def generate_log(
     # states[0] holds t_0..t_pre, every later block starting at t_k its t_{k+1}..t_{k+len}
     truth = np.vstack(states)[:n_periods]
     t = np.arange(n_periods) * params.period_s
-    x = _quantise(truth[:, L.X_CYL] + rng.normal(0.0, noise.position_std_m, n_periods),
-                  noise.position_quantum_m)
+    x = _quantise(
+        truth[:, L.X_CYL] + rng.normal(0.0, noise.position_std_m, n_periods),
+        noise.position_quantum_m,
+    )
     pres = None
     if with_pressure:
-        pres = _quantise(truth[:, L.P_CYL] + rng.normal(0.0, noise.pressure_std_pa, n_periods),
-                         noise.pressure_quantum_pa)
+        pres = _quantise(
+            truth[:, L.P_CYL] + rng.normal(0.0, noise.pressure_std_pa, n_periods),
+            noise.pressure_quantum_pa,
+        )
     log = BenchLog(
         time_s=t,
         duties=duty,

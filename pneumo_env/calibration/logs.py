@@ -189,9 +189,7 @@ def load_log(
     missing = [c for c in REQUIRED if c not in header]
     if missing:
         raise LogError(f"{src}: missing required column {missing[0]!r}; header is {header}")
-    kind = next(
-        (k for k, cols in DUTY_COLUMNS.items() if all(c in header for c in cols)), None
-    )
+    kind = next((k for k, cols in DUTY_COLUMNS.items() if all(c in header for c in cols)), None)
     if kind is None:
         raise LogError(
             f"{src}: missing duty columns: need 'duty_supply' and 'duty_exhaust' "

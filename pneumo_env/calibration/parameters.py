@@ -22,8 +22,12 @@ import numpy as np
 from pneumo_env.params import CylinderParams, PlantParams, SolverParams, ValveParams
 
 VALVES = ("supply", "exhaust")
-NESTED = {"supply": ValveParams, "exhaust": ValveParams, "cylinder": CylinderParams,
-          "solver": SolverParams}
+NESTED = {
+    "supply": ValveParams,
+    "exhaust": ValveParams,
+    "cylinder": CylinderParams,
+    "solver": SolverParams,
+}
 
 #: Table 3.2, static case: A_p, k_p, x_0 (shared by both valves), C_d,sup, C_d,exh.
 STATIC = (
@@ -60,8 +64,15 @@ class FitParameter:
     @property
     def unit(self) -> str:
         field = self.paths[0][1]
-        for suffix, unit in (("_m2", "m²"), ("_n_s_per_m", "N·s/m"), ("_n_per_m", "N/m"),
-                             ("_h_per_m", "H/m"), ("_kg", "kg"), ("_m", "m"), ("_pa", "Pa")):
+        for suffix, unit in (
+            ("_m2", "m²"),
+            ("_n_s_per_m", "N·s/m"),
+            ("_n_per_m", "N/m"),
+            ("_h_per_m", "H/m"),
+            ("_kg", "kg"),
+            ("_m", "m"),
+            ("_pa", "Pa"),
+        ):
             if field.endswith(suffix):
                 return unit
         return "-"

@@ -96,8 +96,10 @@ def markdown(rep: dict[str, Any]) -> str:
     lines += ["", head, rule]
     for r in rep["parameters"] + rep["derived"]:
         base = _fmt(r["base"]) if "base" in r else "-"
-        row = (f"| `{r['name']}` | {base} | {_fmt(r['fitted'])} | {_fmt(r['std'])} | "
-               f"{r['rel_std']:.2%} |")
+        row = (
+            f"| `{r['name']}` | {base} | {_fmt(r['fitted'])} | {_fmt(r['std'])} | "
+            f"{r['rel_std']:.2%} |"
+        )
         if truth and r["name"] in truth:
             t = truth[r["name"]]
             row += f" {_fmt(t)} | {r['fitted'] / t - 1:+.2%} |"
@@ -105,24 +107,33 @@ def markdown(rep: dict[str, Any]) -> str:
             row += " - | - |"
         lines.append(row)
     names = rep["correlation"]["names"]
-    lines += ["", "Correlation of the fitted log-factors (|ρ| → 1: not separately identifiable):",
-              "", "| | " + " | ".join(f"`{n}`" for n in names) + " |",
-              "|---" * (len(names) + 1) + "|"]
+    lines += [
+        "",
+        "Correlation of the fitted log-factors (|ρ| → 1: not separately identifiable):",
+        "",
+        "| | " + " | ".join(f"`{n}`" for n in names) + " |",
+        "|---" * (len(names) + 1) + "|",
+    ]
     for n, row in zip(names, rep["correlation"]["matrix"], strict=True):
         lines.append(f"| `{n}` | " + " | ".join(f"{v:+.3f}" for v in row) + " |")
     lines += ["", "| relative error | (4.1) mean | (4.2) max |", "|---|---|---|"]
     t = rep["thesis_table_4_1"]
-    lines.append(f"| thesis, Table 4.1 | {t['mean_relative_error']:.1%} | "
-                 f"{t['max_relative_error']:.1%} |")
-    for key, label in (("calibration_errors", "this fit, calibration log"),
-                       ("validation_errors", "this fit, validation log")):
+    lines.append(
+        f"| thesis, Table 4.1 | {t['mean_relative_error']:.1%} | {t['max_relative_error']:.1%} |"
+    )
+    for key, label in (
+        ("calibration_errors", "this fit, calibration log"),
+        ("validation_errors", "this fit, validation log"),
+    ):
         e = rep[key]
         if e:
-            lines.append(f"| {label} | {e['mean_relative_error']:.2%} | "
-                         f"{e['max_relative_error']:.2%} |")
+            lines.append(
+                f"| {label} | {e['mean_relative_error']:.2%} | {e['max_relative_error']:.2%} |"
+            )
     for label, e in rep.get("reference_errors", {}).items():
-        lines.append(f"| {label} | {e['mean_relative_error']:.2%} | "
-                     f"{e['max_relative_error']:.2%} |")
+        lines.append(
+            f"| {label} | {e['mean_relative_error']:.2%} | {e['max_relative_error']:.2%} |"
+        )
     return "\n".join(lines) + "\n"
 
 

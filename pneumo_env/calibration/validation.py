@@ -81,8 +81,10 @@ def plot_validation(
     ax.plot(t, simulated_position_m * 1e3, color="tab:red", lw=1.0, ls="--", label="simulated")
     ax.set_ylabel("piston position x_cyl [mm]")
     if result is not None:
-        title += (f"  (mean rel. error {result.mean_relative_error:.1%}, "
-                  f"max {result.max_relative_error:.1%})")
+        title += (
+            f"  (mean rel. error {result.mean_relative_error:.1%}, "
+            f"max {result.max_relative_error:.1%})"
+        )
     ax.set_title(title)
     ax.legend(loc="upper right")
     ax.grid(alpha=0.3)

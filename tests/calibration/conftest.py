@@ -26,8 +26,10 @@ def log_dir(tmp_path_factory, true_plant):
     """calibration.csv (steps, 3.3) and validation.csv (random, 4.2) with sidecars."""
     d = tmp_path_factory.mktemp("logs")
     params, factors = true_plant
-    for name, kind, seed, n in (("calibration", "steps", 12, 1200),
-                                ("validation", "random", 13, 1200)):
+    for name, kind, seed, n in (
+        ("calibration", "steps", 12, 1200),
+        ("validation", "random", 13, 1200),
+    ):
         log, _ = generate_log(params, seed, n, kind)
         write_bench_log(log, d / f"{name}.csv", params, {"kind": kind, "seed": seed})
     return d

@@ -19,8 +19,23 @@ CD = "supply.discharge_coefficient,exhaust.discharge_coefficient"
 @pytest.fixture(scope="module")
 def small_logs(tmp_path_factory):
     d = tmp_path_factory.mktemp("cli")
-    rc = main(["make-logs", "--out", str(d), "--seed", "5", "--perturb", "0.25",
-               "--fit", CD, "--periods", "500", "--validation-periods", "400"])
+    rc = main(
+        [
+            "make-logs",
+            "--out",
+            str(d),
+            "--seed",
+            "5",
+            "--perturb",
+            "0.25",
+            "--fit",
+            CD,
+            "--periods",
+            "500",
+            "--validation-periods",
+            "400",
+        ]
+    )
     assert rc == 0
     return d
 
@@ -36,9 +51,21 @@ def test_make_logs_writes_csv_and_true_params(small_logs):
 
 def test_calibrate_writes_loadable_params_report_and_plot(small_logs, tmp_path, capsys):
     out = tmp_path / "fitted.yaml"
-    rc = main(["calibrate", "--log", str(small_logs / "calibration.csv"),
-               "--validate", str(small_logs / "validation.csv"), "--out", str(out),
-               "--fit", CD, "--starts", "1"])
+    rc = main(
+        [
+            "calibrate",
+            "--log",
+            str(small_logs / "calibration.csv"),
+            "--validate",
+            str(small_logs / "validation.csv"),
+            "--out",
+            str(out),
+            "--fit",
+            CD,
+            "--starts",
+            "1",
+        ]
+    )
     assert rc == 0, capsys.readouterr().err
     fitted = PlantParams.from_yaml(out)
     true = PlantParams.from_yaml(small_logs / "calibration.yaml")
@@ -61,8 +88,21 @@ def test_calibrate_writes_loadable_params_report_and_plot(small_logs, tmp_path, 
 
 def test_non_converging_fit_writes_no_parameter_file(small_logs, tmp_path, capsys):
     out = tmp_path / "fitted.yaml"
-    rc = main(["calibrate", "--log", str(small_logs / "calibration.csv"), "--out", str(out),
-               "--fit", CD, "--starts", "1", "--max-nfev", "1"])
+    rc = main(
+        [
+            "calibrate",
+            "--log",
+            str(small_logs / "calibration.csv"),
+            "--out",
+            str(out),
+            "--fit",
+            CD,
+            "--starts",
+            "1",
+            "--max-nfev",
+            "1",
+        ]
+    )
     assert rc == EXIT_NOT_CONVERGED
     assert not out.exists()
     assert "did not converge" in capsys.readouterr().err
@@ -79,8 +119,17 @@ def test_bad_log_exits_with_named_column(tmp_path, capsys):
 
 
 def test_unknown_fit_parameter_is_bad_input(small_logs, tmp_path, capsys):
-    rc = main(["calibrate", "--log", str(small_logs / "calibration.csv"),
-               "--out", str(tmp_path / "f.yaml"), "--fit", "bogus"])
+    rc = main(
+        [
+            "calibrate",
+            "--log",
+            str(small_logs / "calibration.csv"),
+            "--out",
+            str(tmp_path / "f.yaml"),
+            "--fit",
+            "bogus",
+        ]
+    )
     assert rc == EXIT_BAD_INPUT
     assert "unknown fit parameter 'bogus'" in capsys.readouterr().err
 
@@ -99,8 +148,15 @@ def test_config_and_flag_override(small_logs, tmp_path, capsys):
     cfg = tmp_path / "cfg.yaml"
     cfg.write_text(f"fit:\n  names: [{CD}]\n  starts: 1\n  max_nfev: 1\n")
     out = tmp_path / "fitted.yaml"
-    args = ["calibrate", "--log", str(small_logs / "calibration.csv"), "--out", str(out),
-            "--config", str(cfg)]
+    args = [
+        "calibrate",
+        "--log",
+        str(small_logs / "calibration.csv"),
+        "--out",
+        str(out),
+        "--config",
+        str(cfg),
+    ]
     assert main(args) == EXIT_NOT_CONVERGED  # max_nfev 1 from the config
     rep = json.loads((tmp_path / "fitted.report.json").read_text())
     assert rep["meta"]["fit"] == CD and rep["meta"]["starts"] == 1

@@ -15,7 +15,10 @@ def test_groups_are_table_3_2():
     assert [p.name for p in fp.resolve("static")] == list(fp.STATIC)
     assert len(fp.resolve("all")) == 8
     assert [p.name for p in fp.resolve("A_p,x_0,m_piston")] == [
-        "pole_area_m2", "air_gap_m", "cylinder.piston_mass_kg"]
+        "pole_area_m2",
+        "air_gap_m",
+        "cylinder.piston_mass_kg",
+    ]
 
 
 def test_shared_valve_field_scales_both_valves():

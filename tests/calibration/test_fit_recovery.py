@@ -35,8 +35,9 @@ def result(logs, base_params):
 
 
 def _truth(true_plant, result):
-    return dict(zip(result.names,
-                    fp.base_values(true_plant[0], fp.resolve(result.names)), strict=True))
+    return dict(
+        zip(result.names, fp.base_values(true_plant[0], fp.resolve(result.names)), strict=True)
+    )
 
 
 def test_converged(result):
@@ -100,8 +101,11 @@ def test_covariance_formula():
 
 
 def test_not_converged_flagged(logs, base_params):
-    r = calibrate(logs[0], base_params,
-                  FitOptions(names=("supply.discharge_coefficient",), starts=1, max_nfev=1))
+    r = calibrate(
+        logs[0],
+        base_params,
+        FitOptions(names=("supply.discharge_coefficient",), starts=1, max_nfev=1),
+    )
     assert not r.converged and r.status == 0
 
 

@@ -11,8 +11,7 @@ PERIOD, STROKE = 0.02, 0.03
 
 
 def _write(path, header, rows):
-    path.write_text(",".join(header) + "\n" + "\n".join(",".join(map(str, r)) for r in rows)
-                    + "\n")
+    path.write_text(",".join(header) + "\n" + "\n".join(",".join(map(str, r)) for r in rows) + "\n")
     return path
 
 
@@ -32,12 +31,16 @@ def test_round_trip_generated_log(log_dir):
 
 def test_percent_and_voltage_columns(tmp_path):
     rows = [[k * PERIOD, 50.0, 0.0, 0.001] for k in range(3)]
-    p = _write(tmp_path / "pct.csv", ["time_s", "duty_supply_pct", "duty_exhaust_pct",
-                                      "position_m"], rows)
+    p = _write(
+        tmp_path / "pct.csv", ["time_s", "duty_supply_pct", "duty_exhaust_pct", "position_m"], rows
+    )
     assert np.allclose(load_log(p, PERIOD, STROKE).duties[:, 0], 0.5)
     rows = [[k * PERIOD, 14.0, 28.0, 0.001] for k in range(3)]
-    p = _write(tmp_path / "v.csv", ["time_s", "pwm_voltage_supply_v", "pwm_voltage_exhaust_v",
-                                    "position_m"], rows)
+    p = _write(
+        tmp_path / "v.csv",
+        ["time_s", "pwm_voltage_supply_v", "pwm_voltage_exhaust_v", "position_m"],
+        rows,
+    )
     assert np.allclose(load_log(p, PERIOD, STROKE, pwm_voltage_v=28.0).duties, [0.5, 1.0])
 
 
@@ -52,15 +55,19 @@ def test_resample_fast_log():
 
 
 def test_missing_column(tmp_path):
-    p = _write(tmp_path / "a.csv", ["time_s", "duty_supply", "duty_exhaust"],
-               [r[:3] for r in _good_rows()])
+    p = _write(
+        tmp_path / "a.csv", ["time_s", "duty_supply", "duty_exhaust"], [r[:3] for r in _good_rows()]
+    )
     with pytest.raises(LogError, match="missing required column 'position_m'"):
         load_log(p, PERIOD, STROKE)
 
 
 def test_missing_duty_column(tmp_path):
-    p = _write(tmp_path / "a.csv", ["time_s", "duty_supply", "position_m"],
-               [[r[0], r[1], r[3]] for r in _good_rows()])
+    p = _write(
+        tmp_path / "a.csv",
+        ["time_s", "duty_supply", "position_m"],
+        [[r[0], r[1], r[3]] for r in _good_rows()],
+    )
     with pytest.raises(LogError, match="missing duty columns"):
         load_log(p, PERIOD, STROKE)
 
@@ -94,8 +101,12 @@ def test_not_a_number(tmp_path):
 
 @pytest.mark.parametrize(
     ("col", "value", "name"),
-    [(1, 1.2, "duty_supply"), (2, -0.1, "duty_exhaust"), (3, 0.05, "position_m"),
-     (3, -0.01, "position_m")],
+    [
+        (1, 1.2, "duty_supply"),
+        (2, -0.1, "duty_exhaust"),
+        (3, 0.05, "position_m"),
+        (3, -0.01, "position_m"),
+    ],
 )
 def test_out_of_range(tmp_path, col, value, name):
     rows = _good_rows()
