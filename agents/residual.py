@@ -26,7 +26,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from baselines.base import OBS_POSITION, OBS_REFERENCE
+from pneumo_env.envs.observation import ObservationLayout
 
 
 @dataclass(frozen=True)
@@ -75,38 +75,20 @@ class ResidualConfig:
 
 
 def augment(
-    obs: np.ndarray,
-    u_base: np.ndarray,
-    error_gain: float = 0.0,
-    history: int = 0,
-    history_start: int = 4,
+    obs: np.ndarray, u_base: np.ndarray, layout: ObservationLayout, error_gain: float = 0.0
 ) -> np.ndarray:
     """The agent's observation: the env's observation(s), the base duty and, with
     ``error_gain > 0``, the magnified errors ``tanh(g·(r − y))`` of the current measurement
-    and of the ``history`` past ones (found at ``obs[..., history_start:]``)."""
+    and of the past ones of the env's position history (``layout.position_history``)."""
     obs = np.asarray(obs, dtype=np.float32)
     u = np.asarray(u_base, dtype=np.float32).reshape(*obs.shape[:-1], 1)
     parts = [obs, u]
     if error_gain > 0.0:
-        r = obs[..., OBS_REFERENCE : OBS_REFERENCE + 1]
-        now = obs[..., OBS_POSITION : OBS_POSITION + 1]
-        y = np.concatenate([now, obs[..., history_start : history_start + history]], -1)
+        r = obs[..., layout.reference, None]
+        now = obs[..., layout.position, None]
+        y = np.concatenate([now, obs[..., layout.position_history]], -1)
         parts.append(np.tanh(error_gain * (r - y)).astype(np.float32))
     return np.concatenate(parts, axis=-1)
-
-
-def history_layout(env_kwargs_or_env: Any) -> tuple[int, int]:
-    """(history length, index of the first history position) of an env or its kwargs."""
-    get = (
-        env_kwargs_or_env.get
-        if isinstance(env_kwargs_or_env, dict)
-        else lambda k, d: getattr(env_kwargs_or_env, k, d)
-    )
-    from pneumo_env.envs.observation import history_start
-
-    action_dim = 2 if get("action_mode", "signed") == "two_channel" else 1
-    start = history_start(action_dim, bool(get("include_coil_resistance", False)))
-    return int(get("history", 0)), start
 
 
 def combine(u_base: np.ndarray, action: np.ndarray, scale: float) -> np.ndarray:
@@ -141,14 +123,9 @@ class ResidualWrapper(gym.Wrapper, gym.utils.RecordConstructorArgs):
                 f"ResidualWrapper needs the signed action (shape (1,)), got "
                 f"{env.action_space.shape}"
             )
-        self.base = config.make_base()
-        need = getattr(self.base, "env_kwargs", {})
-        inner = env.unwrapped
-        for key, value in need.items():
-            if getattr(inner, key, value) != value:
-                raise ValueError(f"base controller {config.base!r} needs env {key}={value!r}")
-        self._history, self._history_start = history_layout(inner)
-        extra = 1 + (1 + self._history if config.error_gain > 0 else 0)
+        self.base = config.make_base().bind(env)  # raises if the env lacks what it needs
+        self._layout = env.unwrapped.observation_layout
+        extra = 1 + (1 + self._layout.history if config.error_gain > 0 else 0)
         low = np.append(env.observation_space.low, [-1.0] * extra).astype(np.float32)
         high = np.append(env.observation_space.high, [1.0] * extra).astype(np.float32)
         self.observation_space = spaces.Box(low, high, dtype=np.float32)
@@ -157,9 +134,7 @@ class ResidualWrapper(gym.Wrapper, gym.utils.RecordConstructorArgs):
 
     def _observe(self, obs: np.ndarray, start: bool) -> np.ndarray:
         self._u_base, _ = self.base.predict(obs, None, np.array([start]), True)
-        return augment(
-            obs, self._u_base, self.config.error_gain, self._history, self._history_start
-        )
+        return augment(obs, self._u_base, self._layout, self.config.error_gain)
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         obs, info = self.env.reset(seed=seed, options=options)
@@ -197,7 +172,18 @@ class ResidualPolicy:
             **(env_kwargs or {}),
             **getattr(self.base, "env_kwargs", {}),
         }
-        self._history, self._history_start = history_layout(self.env_kwargs)
+        self._layout = ObservationLayout.from_env_kwargs(self.env_kwargs)
+        self.base.use(self._layout, self.base.sample_time_s)
+
+    def bind(self, env: Any) -> ResidualPolicy:
+        """Read observations of ``env`` (its layout must be the training env's)."""
+        layout = getattr(env, "unwrapped", env).observation_layout
+        if layout != self._layout:
+            raise ValueError(
+                f"the env's observation layout {layout} is not the agent's {self._layout}"
+            )
+        self.base.bind(env)
+        return self
 
     def reset(self) -> None:
         self.base.reset()
@@ -205,6 +191,6 @@ class ResidualPolicy:
     def predict(self, obs, state=None, episode_start=None, deterministic=True):
         obs = np.asarray(obs, dtype=np.float32)
         u_base, _ = self.base.predict(obs, None, episode_start, True)
-        x = augment(obs, u_base, self.config.error_gain, self._history, self._history_start)
+        x = augment(obs, u_base, self._layout, self.config.error_gain)
         a, state = self.model.predict(x, state, episode_start, deterministic)
         return combine(u_base, a, self.config.scale), state

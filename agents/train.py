@@ -37,7 +37,7 @@ class TrainConfig:
     """Run name: outputs go to ``<out_dir>/<name>/``."""
     algo: str = "ppo"
     """``"ppo"`` or ``"sac"`` (stable-baselines3)."""
-    env_id: str = "PneumoActuatorRandomized-v0"
+    env_id: str = "PneumoActuatorRandomized-v1"
     """Registered env ID to train on."""
     env_kwargs: dict[str, Any] = field(default_factory=dict)
     """Keyword arguments forwarded to ``gymnasium.make``."""
@@ -51,7 +51,7 @@ class TrainConfig:
     seed … seed+n_envs−1 clear of the seeds you evaluate on (the driving-case tables use 0–4)."""
     normalize_obs: bool = False
     """Wrap the training envs in VecNormalize (observations only)."""
-    eval_env_id: str = "PneumoActuatorRandomized-v0"
+    eval_env_id: str = "PneumoActuatorRandomized-v1"
     """Env ID of the periodic held-out evaluation."""
     eval_env_kwargs: dict[str, Any] = field(default_factory=dict)
     """Keyword arguments of the evaluation env."""

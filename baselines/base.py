@@ -1,16 +1,12 @@
 """What every classic controller shares: SB3's ``predict`` over single or batched observations.
 
-A controller sees only the env's observation (``PneumoActuatorEnv`` signed action mode):
-
-=====  ==========================================  =========================
-index  entry                                       unit
-=====  ==========================================  =========================
-0      measured piston position ``y``              fraction of stroke
-1      reference ``r``                             fraction of stroke
-2      error ``e = r − y``                         fraction of stroke
-3      previous action (signed duty, (6.1)-(6.2))  −1 … 1
-4, 5   supply, exhaust coil resistance / R_0       − (``include_coil_resistance``)
-=====  ==========================================  =========================
+A controller sees only the env's observation (``PneumoActuatorEnv`` signed action mode) and
+reads it through the env's :class:`~pneumo_env.envs.observation.ObservationLayout`: the
+measured position ``y``, the reference ``r``, the error ``e = r − y`` (fractions of stroke)
+and, for the controllers that need it, the coil-resistance pair (``include_coil_resistance``).
+:meth:`ClassicController.bind` takes the layout and the PWM period (the sample time T_S of
+(6.4)) from the env the controller runs on; unbound, it assumes the layout of its own
+``env_kwargs`` and the nominal plant's period.
 
 The output is the signed duty ``u`` of (6.1)-(6.2): ``u > 0`` drives the supply valve,
 ``u < 0`` the exhaust valve. Controllers run once per PWM period (T_S = 20 ms).
@@ -24,14 +20,8 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-OBS_POSITION = 0
-OBS_REFERENCE = 1
-OBS_ERROR = 2
-OBS_PREVIOUS_ACTION = 3
-OBS_SUPPLY_RESISTANCE = 4
-OBS_EXHAUST_RESISTANCE = 5
-SAMPLE_TIME_S = 0.02
-"""T_S of (6.4): one PWM period at 50 Hz."""
+from pneumo_env.envs.observation import ObservationLayout
+from pneumo_env.params import plant_params
 
 
 def check_field(owner: str, name: str, value: float, lo: float, hi: float) -> None:
@@ -91,6 +81,36 @@ class ClassicController:
     def __init__(self, config: Any) -> None:
         self.config = config
         self._memory: list[Any] = []
+        self.layout = ObservationLayout.from_env_kwargs(self.env_kwargs)
+        """Where the controller finds its inputs in the observation (see :meth:`bind`)."""
+        self.sample_time_s = plant_params().period_s
+        """T_S of (6.4) [s]: one PWM period of the env (see :meth:`bind`)."""
+
+    def bind(self, env: Any) -> ClassicController:
+        """Read observations of ``env`` (a single or vector env, wrapped or not): take its
+        observation layout and PWM period. Returns ``self``.
+
+        Raises:
+            ValueError: the env does not observe what the controller needs.
+        """
+        base = getattr(env, "unwrapped", env)
+        layout = base.observation_layout
+        for name, value in self.env_kwargs.items():
+            if name == "include_coil_resistance" and value and not layout.include_coil_resistance:
+                raise ValueError(
+                    f"{self.name} needs include_coil_resistance=True in the env it controls"
+                )
+        return self.use(layout, base.base_params.period_s)
+
+    def use(self, layout: ObservationLayout, sample_time_s: float) -> ClassicController:
+        """Read observations of ``layout`` at sample time ``sample_time_s`` [s]; returns self."""
+        if layout.action_dim != 1:
+            raise ValueError(
+                f"{self.name} outputs a signed duty: the env needs action_mode='signed'"
+            )
+        self.layout = layout
+        self.sample_time_s = float(sample_time_s)
+        return self
 
     def _new_memory(self) -> Any:
         return None

@@ -32,7 +32,7 @@ from typing import Any
 
 import numpy as np
 
-from baselines.base import OBS_ERROR, OBS_POSITION, ClassicController, check_field
+from baselines.base import ClassicController, check_field
 from baselines.integral import IntegralConfig, IntegralPart
 from baselines.pid import saturation_sign
 
@@ -209,7 +209,9 @@ class FuzzyIController(ClassicController):
         return self.inference.output(min(max(e, -r), r), y)
 
     def _act(self, obs: np.ndarray, memory: Any) -> float:
-        e, y = float(obs[OBS_ERROR]), float(obs[OBS_POSITION])
-        u = self.fuzzy_output(e, y) + memory.integral.update(e, saturation_sign(memory.previous_u))
+        e, y = float(obs[self.layout.error]), float(obs[self.layout.position])
+        u = self.fuzzy_output(e, y) + memory.integral.update(
+            e, saturation_sign(memory.previous_u), self.sample_time_s
+        )
         memory.previous_u = u
         return u

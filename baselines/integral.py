@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from baselines.base import SAMPLE_TIME_S, check_field
+from baselines.base import check_field
 
 
 @dataclass(frozen=True, slots=True)
@@ -44,12 +44,13 @@ class IntegralPart:
         self.config = config
         self.total = 0.0
 
-    def update(self, error: float, saturated_sign: int) -> float:
+    def update(self, error: float, saturated_sign: int, sample_time_s: float) -> float:
         """Update the sum with ``error`` and return the I-contribution to the duty.
 
         Args:
             error: e_n [fraction of stroke].
             saturated_sign: sign of the duty if the previous command was saturated, else 0.
+            sample_time_s: T_S of (6.4) [s], one PWM period.
         """
         c = self.config
         mag = abs(error)
@@ -60,6 +61,6 @@ class IntegralPart:
             self.total = 0.0  # the error changed sign: start again
         direction = 1 if error > 0.0 else -1
         if saturated_sign != direction:  # anti-windup: no growth into saturation
-            self.total += error * SAMPLE_TIME_S
+            self.total += error * sample_time_s
         gain = c.gain_supply if self.total > 0.0 else c.gain_exhaust
         return gain * self.total

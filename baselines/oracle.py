@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 from numba import njit
 
-from baselines.base import OBS_REFERENCE, ClassicController, check_field
+from baselines.base import ClassicController, check_field
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
 from pneumo_env.physics.integrator import N_TRACE_COLS, step_period
@@ -106,7 +106,7 @@ class OracleController(ClassicController):
         if self._state is None:
             raise RuntimeError("call observe(env, info) after reset and each step")
         c = self.config
-        ref_m = float(obs[OBS_REFERENCE]) * self._p[L.PC_X_CYL_MAX]
+        ref_m = float(obs[self.layout.reference]) * self._p[L.PC_X_CYL_MAX]
         lookahead_costs(
             self._state, self._p, ref_m, self._candidates, c.hold_periods, c.horizon,
             c.opening_weight, self._costs,

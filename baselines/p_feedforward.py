@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from baselines.base import OBS_ERROR, OBS_POSITION, ClassicController, check_field
+from baselines.base import ClassicController, check_field
 from baselines.identification import evaluate_curve
 
 NOMINAL_SUPPLY_FEEDFORWARD = (0.1940, 0.0802, -0.0035)
@@ -82,7 +82,7 @@ class PFeedforwardController(ClassicController):
         return c.feedforward_scale * evaluate_curve(curve, y)
 
     def _act(self, obs: np.ndarray, memory: Any) -> float:
-        e, y = float(obs[OBS_ERROR]), float(obs[OBS_POSITION])
+        e, y = float(obs[self.layout.error]), float(obs[self.layout.position])
         if abs(e) <= self.config.deadband:
             return 0.0
         supply = e > 0.0

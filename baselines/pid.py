@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from baselines.base import OBS_ERROR, SAMPLE_TIME_S, ClassicController, check_field
+from baselines.base import ClassicController, check_field
 from baselines.integral import IntegralConfig, IntegralPart
 
 
@@ -74,17 +74,18 @@ class PIDController(ClassicController):
 
     def _act(self, obs: np.ndarray, memory: Any) -> float:
         c = self.config
-        e = float(obs[OBS_ERROR])
+        e = float(obs[self.layout.error])
         de = 0.0 if memory.previous_error is None else e - memory.previous_error
         memory.previous_error = e
-        i_part = memory.integral.update(e, saturation_sign(memory.previous_u))
+        t_s = self.sample_time_s
+        i_part = memory.integral.update(e, saturation_sign(memory.previous_u), t_s)
         if abs(e) <= c.deadband:
             u = 0.0
         elif e > 0.0:
-            u = c.gain_supply * (e + c.derivative_time_supply_s * de / SAMPLE_TIME_S) + i_part
+            u = c.gain_supply * (e + c.derivative_time_supply_s * de / t_s) + i_part
             u = max(u, 0.0)  # the D-part may close the supply valve, not open the exhaust
         else:
-            u = c.gain_exhaust * (e + c.derivative_time_exhaust_s * de / SAMPLE_TIME_S) + i_part
+            u = c.gain_exhaust * (e + c.derivative_time_exhaust_s * de / t_s) + i_part
             u = min(u, 0.0)
         memory.previous_u = u
         return u

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from baselines.base import OBS_EXHAUST_RESISTANCE, OBS_SUPPLY_RESISTANCE, check_field
+from baselines.base import check_field
 from baselines.gain_scheduled import GainScheduledConfig, GainScheduledController
 
 
@@ -50,12 +50,13 @@ class ResistanceFeedforwardController(GainScheduledController):
 
     def _feedforward(self, supply: bool, y: float, obs: np.ndarray) -> float:
         ff = super()._feedforward(supply, y, obs)
-        if obs.shape[0] <= OBS_EXHAUST_RESISTANCE:
+        r = self.layout.coil_resistance
+        if r.stop - r.start != 2 or obs.shape[0] < self.layout.size:
             raise ValueError(
-                f"{self.name} needs the coil-resistance observation (obs_dim >= 6, got "
+                f"{self.name} needs the coil-resistance observation (got an observation of size "
                 f"{obs.shape[0]}); build the env with include_coil_resistance=True"
             )
         c = self.config
         if supply:
-            return ff + c.resistance_slope_supply * (float(obs[OBS_SUPPLY_RESISTANCE]) - 1.0)
-        return ff + c.resistance_slope_exhaust * (float(obs[OBS_EXHAUST_RESISTANCE]) - 1.0)
+            return ff + c.resistance_slope_supply * (float(obs[r.start]) - 1.0)
+        return ff + c.resistance_slope_exhaust * (float(obs[r.start + 1]) - 1.0)

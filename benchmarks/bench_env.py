@@ -12,7 +12,7 @@ shared) of CPU time of this process (``--clock wall`` for wall time): steps per
 CPU-second = steps/s on one core. torch is limited to ``--torch-threads`` (1) threads.
 
 The PPO rows run SB3 PPO with its defaults (``MlpPolicy``, one env) for ``--ppo-steps``
-steps on ``PneumoActuator-v0`` and on :class:`TrivialEnv`, an env with the same spaces
+steps on ``PneumoActuator-v1`` and on :class:`TrivialEnv`, an env with the same spaces
 whose step costs nothing; their ratio is the share of PPO's speed the env leaves.
 """
 
@@ -96,7 +96,7 @@ def bench_plant(kind: str, n_steps: int, num_envs: int) -> float:
 
 
 class TrivialEnv(gym.Env[np.ndarray, np.ndarray]):
-    """The spaces of ``PneumoActuator-v0``, a step that costs nothing, 500-step episodes."""
+    """The spaces of ``PneumoActuator-v1``, a step that costs nothing, 500-step episodes."""
 
     def __init__(self, observation_space: spaces.Box, action_space: spaces.Box) -> None:
         self.observation_space = observation_space
@@ -143,7 +143,7 @@ def ppo_rows(env_id: str, n_steps: int, repeats: int, threads: int) -> tuple[flo
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--env-id", default="PneumoActuator-v0")
+    parser.add_argument("--env-id", default="PneumoActuator-v1")
     parser.add_argument("--steps", type=int, default=2000, help="steps per measurement")
     parser.add_argument("--num-envs", type=int, default=64)
     parser.add_argument("--repeats", type=int, default=3, help="best of this many runs")

@@ -70,26 +70,34 @@ class ValveParams:
     """L_0 [H] of (2.7), plunger seated. Fitted: τ = L_0/R_0 = 4.6 ms (ref. set)."""
     inductance_slope_h_per_m: float = 100.0
     """α_L [H/m] of (2.7): +11 % inductance over the plunger stroke. Fitted (ref. set)."""
-    turns: float = 4400.0
-    """N [-], coil turns in (2.13). Effective fitted value with A_p and x_0 (ref. set)."""
+    turns: float = 4050.0
+    """N [-], coil turns in (2.13). Effective value fitted (with d_o, F_pld, x_p,max) to the
+    opening-threshold duties of thesis 6.6.1 and the five openings of 5.4 (v1; v0: 4400, ref.
+    set)."""
     pole_area_m2: float = 7.85e-5
     """A_p [m²] of (2.13). Ø10 mm plunger (ref. set)."""
     air_gap_m: float = 2.6e-3
     """x_0 [m] of (2.12): effective gap at x_p = 0 (gap + iron path + fringing). Fitted."""
-    stroke_m: float = 0.5e-3
-    """x_p,max [m]. d_o/4: the curtain area π·d_o·x equals the port area (ref. set)."""
+    stroke_m: float = 0.475e-3
+    """x_p,max [m]. Near d_o/4 (the curtain area π·d_o·x equals the port area); fitted to thesis
+    6.6.1 and 5.4 (v1; v0: 0.5 mm = d_o/4 of the ref. set)."""
     plunger_mass_kg: float = 5e-3
     """m_p [kg] of (2.15). Steel armature ≈ Ø10×10 mm (ref. set)."""
     spring_rate_n_per_m: float = 500.0
     """k_p [N/m] of (2.15). Assumed; the thresholds are insensitive to it (ref. set)."""
-    spring_preload_n: float = 4.6
-    """F_pld [N] of (2.15). Above the 2.26 N pressure force at 7.2 bar ΔP: the valve stays shut."""
+    spring_preload_n: float = 4.90
+    """F_pld [N] of (2.15). Above the 2.71 N pressure force at 7.2 bar ΔP (the valve stays shut
+    unpowered); fitted to thesis 6.6.1 and 5.4 (v1; v0: 4.6 N, ref. set)."""
     damping_n_s_per_m: float = 0.8
     """b_p [N·s/m] of (2.15). Fitted (ref. set)."""
-    orifice_diameter_m: float = 2.0e-3
-    """d_o [m] of (2.14), (2.16). Small 2/2 valve class (ref. set)."""
+    orifice_diameter_m: float = 2.19e-3
+    """d_o [m] of (2.14), (2.16). Small 2/2 valve class; fitted to thesis 6.6.1 and 5.4 (the
+    pressure area against the magnet sets how much the opening duty moves with pressure)
+    (v1; v0: 2.0 mm, ref. set)."""
     discharge_coefficient: float = 0.8
-    """C_d [-] of (2.19). Sharp-edged poppet, literature 0.6-0.85."""
+    """C_d [-] of (2.19). Sharp-edged poppet, literature 0.6-0.85. The thesis fits C_d,sup and
+    C_d,exh separately (Table 3.2): supply 0.8; the nominal exhaust valve has 0.64, fitted to
+    the five openings of thesis 5.4 (v1; v0: 0.8 for both)."""
     off_phase: str = "clamp"
     """Coil drive in the PWM off-phase (5.7): ``"diode"`` free-wheel diode, the coil sees
     −``diode_drop_v`` until its current reaches zero (slow decay); ``"clamp"`` no diode, the
@@ -185,10 +193,13 @@ class CylinderParams:
     """x_cyl,max [m]. Typical EGR butterfly actuator stroke."""
     piston_mass_kg: float = 0.25
     """m_piston [kg] of (2.23): piston + rod + linkage + 1/3 spring (ref. set)."""
-    spring_rate_n_per_m: float = 27e3
-    """k_cyl [N/m] of (2.23). Tuned to the 'five openings' fact of thesis 5.4 (ref. set)."""
+    spring_rate_n_per_m: float = 31.2e3
+    """k_cyl [N/m] of (2.23). Fitted to the 'five openings' fact of thesis 5.4 and the
+    full-stroke opening duties of 6.6.1 (v1; v0: 27 kN/m, ref. set)."""
     spring_preload_n: float = 194.0
-    """F_cylpld [N] of (2.23). Fitted to thesis 5.5: P(x = 0) = P_atm + F/A = 2.0 bar."""
+    """F_cylpld [N] of (2.23). Fitted to thesis 5.5 ("about twice atmospheric" at x = 0): the
+    piston leaves x = 0 at P_atm + (F_cylpld + F_s)/A = 2.205 bar (the spring alone balances
+    P_atm + F_cylpld/A = 2.0 bar)."""
     static_friction_n: float = 40.0
     """F_s [N] of (2.24). Estimate for seals + shaft: ±0.20 bar hysteresis (ref. set)."""
     coulomb_friction_n: float = 30.0
@@ -261,7 +272,7 @@ class PlantParams:
     """Everything the plant needs: both valves, the cylinder, the supply and the PWM."""
 
     supply: ValveParams = field(default_factory=ValveParams)
-    exhaust: ValveParams = field(default_factory=ValveParams)
+    exhaust: ValveParams = field(default_factory=lambda: ValveParams(discharge_coefficient=0.64))
     cylinder: CylinderParams = field(default_factory=CylinderParams)
     supply_pressure_pa: float = 8.2e5
     """P_sup [Pa], absolute. Thesis 2.1: 8.2 bar (taken as absolute)."""
@@ -452,6 +463,47 @@ class PlantParams:
             yaml.safe_dump({"plant": self.to_dict()}, fh, sort_keys=False)
 
 
+PLANT_VERSIONS = ("v0", "v1")
+"""Versions of the nominal plant. A plant with different dynamics is a new environment version
+(Gymnasium's rule): the ``-v0`` IDs run v0, the ``-v1`` IDs v1 (the dataclass defaults)."""
+LATEST_PLANT_VERSION = "v1"
+
+V0_VALVE = {
+    "turns": 4400.0,
+    "orifice_diameter_m": 2.0e-3,
+    "spring_preload_n": 4.6,
+    "stroke_m": 0.5e-3,
+    "discharge_coefficient": 0.8,
+}
+"""v0's valve parameters where they differ from v1 (both valves; the starting set of
+``shared/reference/parameters.md``)."""
+V0_CYLINDER = {"spring_rate_n_per_m": 27e3}
+"""v0's cylinder parameters where they differ from v1."""
+
+
+def plant_params(version: str = LATEST_PLANT_VERSION) -> PlantParams:
+    """The nominal plant of ``version`` (see :data:`PLANT_VERSIONS`).
+
+    * ``"v1"``: the dataclass defaults; opening-threshold duties fitted to thesis 6.6.1
+      (supply 19.5 % / 29.5 %, exhaust 30.5 % / 20.5 % at x = 0 / full stroke).
+    * ``"v0"``: the first nominal set (supply 18.0 % / 23.6 %, exhaust 25.2 % / 19.3 %),
+      kept bit for bit for the ``-v0`` environment IDs.
+
+    Raises:
+        ValueError: unknown version.
+    """
+    if version not in PLANT_VERSIONS:
+        raise ValueError(f"plant version {version!r} is unknown; valid: {list(PLANT_VERSIONS)}")
+    v1 = PlantParams()
+    if version == "v1":
+        return v1
+    return v1.replace(
+        supply=dataclasses.replace(v1.supply, **V0_VALVE),
+        exhaust=dataclasses.replace(v1.exhaust, **V0_VALVE),
+        cylinder=dataclasses.replace(v1.cylinder, **V0_CYLINDER),
+    )
+
+
 def nominal() -> PlantParams:
-    """The nominal plant (all defaults)."""
+    """The nominal plant of the latest version (all defaults)."""
     return PlantParams()

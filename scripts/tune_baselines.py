@@ -115,7 +115,7 @@ def score(name: str, config: Any, reference: np.ndarray, opening_weight: float) 
     policy = CONTROLLERS[name][0](config)
     tr = run_episode(
         policy,
-        "PneumoDrivingCase-v0",
+        "PneumoDrivingCase-v1",
         n_steps=len(reference) - 1,
         env_kwargs=policy.env_kwargs,
         reset_options={"reference": reference},

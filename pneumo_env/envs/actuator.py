@@ -1,46 +1,44 @@
-"""The single pneumatic-actuator environment (one step = one PWM period)."""
+"""The single pneumatic-actuator environment (one step = one PWM period).
+
+A thin face of :class:`~pneumo_env.envs.engine.EpisodeEngine` with one episode: the engine
+owns the arrays and the step arithmetic, shared bit for bit with the vector env.
+"""
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
 import numpy as np
-from gymnasium import spaces
 
 from pneumo_env.envs import rendering
+from pneumo_env.envs.engine import EpisodeEngine
 from pneumo_env.envs.info import StepInfo
-from pneumo_env.envs.observation import (
-    observation_bounds,
-    privileged_constants,
-    privileged_observation,
-)
-from pneumo_env.params import PlantParams
+from pneumo_env.envs.options import ACTION_MODES, EnvOptions, resolve_params
 from pneumo_env.physics import layout as L
-from pneumo_env.physics.integrator import N_TRACE_COLS, step_period
-from pneumo_env.plant import PlantError, rest_state
-from pneumo_env.randomization import episode_summary, make_randomization
-from pneumo_env.references import make_reference
-from pneumo_env.reward import RewardWeights, reward_terms
 
-ACTION_MODES = ("signed", "two_channel")
-RESISTANCE_MEASUREMENT_STD = 0.01
-"""Relative std of the ECU's coil-resistance measurement (Ohm's law at an end stop, 5.2)."""
-RESET_OPTIONS = ("initial_position", "reference")
+__all__ = ["ACTION_MODES", "PneumoActuatorEnv", "resolve_params"]
+
+_ZERO_TERMS = (0.0, 0.0, 0.0)
 
 
-def resolve_params(params: PlantParams | str | Path | dict | None) -> PlantParams:
-    """PlantParams from None (nominal), an instance, a mapping or a YAML path."""
-    if params is None:
-        return PlantParams()
-    if isinstance(params, PlantParams):
-        return params
-    if isinstance(params, dict):
-        return PlantParams.from_dict(params)
-    if isinstance(params, (str, Path)):
-        return PlantParams.from_yaml(params)
-    raise ValueError(f"params={params!r} must be a PlantParams, a mapping or a YAML path")
+def as_action(action: Any, shape: tuple[int, ...], batch: int | None = None) -> np.ndarray:
+    """The action as a float64 array of exactly ``shape`` (``(batch, *shape)`` if batched).
+
+    Accepts what the action space describes (an array or a nested sequence of numbers);
+    a string, a bool, ``None`` or any other shape raises naming what was expected.
+    """
+    want = shape if batch is None else (batch, *shape)
+    if type(action) is np.ndarray and action.shape == want and action.dtype.kind == "f":
+        return action.astype(np.float64, copy=False)
+    if action is None or isinstance(action, (str, bytes, bool, np.bool_)):
+        raise TypeError(f"action={action!r} must be an array of shape {want} of numbers")
+    arr = np.asarray(action)
+    if arr.dtype.kind not in "fiu":
+        raise TypeError(f"action={action!r} must be an array of shape {want} of numbers")
+    if arr.shape != want:
+        raise ValueError(f"action of shape {arr.shape} does not match the action space {want}")
+    return arr.astype(np.float64)
 
 
 class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
@@ -65,7 +63,9 @@ class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
     ``action_mode="two_channel"``: ``Box(0, 1, (2,), float32)``, (supply duty, exhaust duty)
     set independently.
 
-    Out-of-range actions are clipped to the box; a NaN action raises ``ValueError``.
+    Out-of-range actions are clipped to the box; a NaN action raises ``ValueError``, an
+    action of another shape or kind (a string, a bool, ``None``) ``TypeError``/``ValueError``
+    naming what was expected.
 
     ## Observation Space
 
@@ -121,13 +121,18 @@ class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
 
     ## Arguments
 
-    All keyword-only; unknown ones raise ``TypeError``.
+    All keyword-only (defaults in :class:`~pneumo_env.envs.options.EnvOptions`); unknown ones
+    raise ``TypeError``, a value of the wrong type (e.g. the string ``"no"`` for a bool)
+    ``TypeError``, a value out of range ``ValueError`` naming the field, value and range.
 
-    * ``params``: :class:`~pneumo_env.params.PlantParams`, mapping or YAML path (nominal).
+    * ``params``: :class:`~pneumo_env.params.PlantParams`, plant version (``"v0"``, ``"v1"``),
+      mapping or YAML path (default: the latest nominal, v1; the registered IDs pass their
+      version).
     * ``reference``: generator, name or mapping (:func:`~pneumo_env.references.make_reference`).
     * ``randomization``: :class:`~pneumo_env.randomization.RandomizationConfig`, mapping,
       ``"none"``, ``"training"`` or YAML path (default off).
-    * ``episode_steps``: length of the generated reference [steps] (500).
+    * ``episode_steps``: length of the generated reference [steps] (500; at most
+      :data:`~pneumo_env.envs.options.MAX_EPISODE_STEPS`, 24 h).
     * ``initial_position``: (low, high) of the start position [fraction of stroke] ((0, 1)).
     * ``action_mode``: ``"signed"`` or ``"two_channel"``.
     * ``sensor_noise_std``, ``quantization_step``: position sensor [fraction of stroke] (0).
@@ -137,87 +142,42 @@ class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
 
     ## Version History
 
+    * v1: the nominal plant's opening-threshold duties fitted to thesis 6.6.1 (supply
+      19.5 % / 29.5 %, exhaust 30.5 % / 20.5 % at x = 0 / full stroke; v0: 18.0 / 23.6 and
+      25.2 / 19.3 %): coil turns 4050, orifice 2.19 mm, plunger preload 4.90 N, plunger stroke
+      0.475 mm, exhaust C_d 0.64, cylinder spring 31.2 kN/m (:func:`~pneumo_env.params.
+      plant_params`). The env code is the same; ``params="v0"`` gives the v0 plant.
     * v0: initial version.
     """
 
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 50}
 
-    def __init__(
-        self,
-        *,
-        params: PlantParams | str | Path | dict | None = None,
-        reference: Any = "random_steps",
-        randomization: Any = None,
-        episode_steps: int = 500,
-        initial_position: tuple[float, float] = (0.0, 1.0),
-        action_mode: str = "signed",
-        sensor_noise_std: float = 0.0,
-        quantization_step: float = 0.0,
-        include_coil_resistance: bool = False,
-        history: int = 0,
-        privileged: bool = False,
-        error_weight: float = 1.0,
-        opening_weight: float = 0.05,
-        duty_weight: float = 0.01,
-        squared_error: bool = False,
-        render_mode: str | None = None,
-    ) -> None:
-        self.base_params = resolve_params(params)
-        self.reference_generator = make_reference(reference)
-        self.randomization = make_randomization(randomization)
-        self.weights = RewardWeights(error_weight, opening_weight, duty_weight, squared_error)
-        if action_mode not in ACTION_MODES:
-            raise ValueError(f"action_mode={action_mode!r} must be one of {ACTION_MODES}")
-        if not (isinstance(episode_steps, int) and episode_steps >= 1):
-            raise ValueError(f"episode_steps={episode_steps!r} must be an int >= 1")
-        if not (isinstance(history, int) and 0 <= history <= 1000):
-            raise ValueError(f"history={history!r} is outside the allowed range [0, 1000]")
-        lo, hi = (float(v) for v in initial_position)
-        if not 0.0 <= lo <= hi <= 1.0:
-            raise ValueError(f"initial_position={initial_position!r} needs 0 <= low <= high <= 1")
-        for name, value in (
-            ("sensor_noise_std", sensor_noise_std),
-            ("quantization_step", quantization_step),
-        ):
-            if not 0.0 <= value <= 1.0:
-                raise ValueError(f"{name}={value!r} is outside the allowed range [0, 1]")
+    def __init__(self, *, render_mode: str | None = None, **options: Any) -> None:
+        self.options = EnvOptions(**options)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(
                 f"render_mode={render_mode!r} must be None or one of "
                 f"{self.metadata['render_modes']}"
             )
-        self.episode_steps = episode_steps
-        self.initial_position = (lo, hi)
-        self.action_mode = action_mode
-        self.sensor_noise_std = float(sensor_noise_std)
-        self.quantization_step = float(quantization_step)
-        self.include_coil_resistance = bool(include_coil_resistance)
-        self.history = history
-        self.privileged = bool(privileged)
         self.render_mode = render_mode
-
-        if action_mode == "signed":
-            self.action_space = spaces.Box(-1.0, 1.0, (1,), np.float32)
-        else:
-            self.action_space = spaces.Box(0.0, 1.0, (2,), np.float32)
-        self._stroke = self.base_params.cylinder.stroke_m
-        low, high = observation_bounds(
-            self.action_space, self.include_coil_resistance, self.history, self.privileged
-        )
-        self.observation_space = spaces.Box(low, high, dtype=np.float32)
-        self._obs_low, self._obs_high = low.astype(np.float64), high.astype(np.float64)
-
-        self._nominal_p = self.base_params.to_array()
-        self._counts = np.zeros(2, dtype=np.int64)
-        self._no_trace = np.empty((0, N_TRACE_COLS))
-        self._ntrace = np.zeros(1, dtype=np.int64)
-        self._state: np.ndarray | None = None
-        self._figure: Any = None
-        self._history_log: list[tuple[float, ...]] = []
-        self._obs_bounds = list(zip(low.tolist(), high.tolist(), strict=True))
+        self._engine = EpisodeEngine(1, self.options)
+        self.action_space = self._engine.action_space
+        self.observation_space = self._engine.observation_space
+        self.observation_layout = self._engine.layout
+        self.base_params = self.options.params
+        self.params = self.base_params
+        self._active = np.ones(1, dtype=np.bool_)
         self._action_shape = self.action_space.shape
-        self._period = self.base_params.period_s
-        self._privileged = privileged_constants(self.base_params)
+        self._figure: Any = None
+        self._render_log: list[tuple[float, ...]] = []
+
+    @property
+    def episode_steps(self) -> int:
+        return self.options.episode_steps
+
+    @property
+    def action_mode(self) -> str:
+        return self.options.action_mode
 
     # ------------------------------------------------------------------- reset
     def reset(
@@ -225,162 +185,64 @@ class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
     ) -> tuple[np.ndarray, dict[str, Any]]:
         """Start an episode: draw parameters, start position and reference, in that order."""
         super().reset(seed=seed)
-        options = dict(options or {})
-        unknown = set(options) - set(RESET_OPTIONS)
-        if unknown:
-            raise ValueError(f"unknown reset option(s) {sorted(unknown)}; valid: {RESET_OPTIONS}")
-        rng = self.np_random
-        self.params, noise = self.randomization.sample(rng, self.base_params)
-        self._p = self._nominal_p if self.params is self.base_params else self.params.to_array()
-        self._noise_std = self.sensor_noise_std if noise is None else float(noise)
-        x0 = rng.uniform(*self.initial_position)
-        if options.get("initial_position") is not None:
-            x0 = float(options["initial_position"])
-            if not 0.0 <= x0 <= 1.0:
-                raise ValueError(f"reset option initial_position={x0!r} is outside [0, 1]")
-        if options.get("reference") is not None:
-            ref = np.asarray(options["reference"], dtype=np.float64).ravel()
-            if ref.size == 0 or not np.all((ref >= 0.0) & (ref <= 1.0)):
-                raise ValueError("reset option 'reference' must be a non-empty array in [0, 1]")
-        else:
-            ref = self.reference_generator.generate(
-                rng, self.episode_steps + 1, self.base_params.period_s
-            )
-        self._reference = np.clip(ref, 0.0, 1.0)
-        self._reference_list = self._reference.tolist()
-        self._last_ref_index = len(self._reference_list) - 1
-        self._state = rest_state(self.params, x0 * self._stroke)
-        b, e = self.base_params, self.params
-        true_ratio = np.array([
-            e.supply.coil_resistance_at_temperature_ohm / b.supply.coil_resistance_ohm,
-            e.exhaust.coil_resistance_at_temperature_ohm / b.exhaust.coil_resistance_ohm,
-        ])  # fmt: skip
-        noise_factor = 1.0 + RESISTANCE_MEASUREMENT_STD * rng.standard_normal(2)
-        self._measured_resistance = true_ratio * noise_factor
-        self._episode_params = episode_summary(self.params, self._noise_std)
-        self._k = 0
-        self._prev_action = (0.0,) * self.action_space.shape[0]
-        self._measured = self._measure(self._state.item(L.X_CYL) / self._stroke)
-        self._pos_hist = np.full(self.history, self._measured)
-        self._act_hist = np.zeros((self.history, self.action_space.shape[0]))
-        self._counts[:] = 0
-        self._history_log = []
-        state = self._state.tolist()
-        self._log(state, 0.0, 0.0)
-        terms = {"tracking_error": 0.0, "valve_openings": 0.0, "duty": 0.0}
-        return self._get_obs(state), self._get_info(state, terms, 0.0, 0.0)
+        engine = self._engine
+        engine.obs = np.empty_like(engine.obs)  # never overwrite an observation handed out
+        engine.reset_episode(0, self.np_random, options)
+        self.params = engine.params[0]
+        self._render_log = []
+        self._log()
+        return engine.obs[0], self._get_info(_ZERO_TERMS)
 
     # -------------------------------------------------------------------- step
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
-        if self._state is None:
-            raise RuntimeError("call reset() before step()")
-        act, ds, de = self._duties(action)
-        counts = self._counts
-        counts[0] = 0
-        counts[1] = 0
-        status = step_period(self._state, self._p, ds, de, counts, self._no_trace, self._ntrace)
-        if status < 0:
-            raise PlantError(
-                f"integrator failed with status {-status} at step {self._k} "
-                f"(duties {ds}, {de}); state={self._state.tolist()}"
-            )
-        self._k += 1
-        if self.history:
-            self._pos_hist[1:] = self._pos_hist[:-1]
-            self._pos_hist[0] = self._measured
-            self._act_hist[1:] = self._act_hist[:-1]
-            self._act_hist[0] = self._prev_action
-        self._prev_action = act
-        state = self._state.tolist()
-        position = state[L.X_CYL] / self._stroke
-        self._measured = self._measure(position)
-        error = self._reference_list[min(self._k, self._last_ref_index)] - position
-        n_open = counts.item(0) + counts.item(1)
-        terms = reward_terms(self.weights, error, n_open, ds + de)
-        reward = -(terms["tracking_error"] + terms["valve_openings"] + terms["duty"])
-        self._log(state, ds, de)
-        if self.render_mode == "human" and self._k % 25 == 0:
+        engine = self._engine
+        if not engine.reset_done[0]:
+            raise gym.error.ResetNeeded("call reset() before step()")
+        act = as_action(action, self._action_shape).reshape(1, -1)
+        obs = engine.step(act, self._active)
+        self._log()
+        if self.render_mode == "human" and engine.k[0] % 25 == 0:
             self.render()
-        return self._get_obs(state), reward, False, False, self._get_info(state, terms, ds, de)
+        reward = engine.rewards.item(0)
+        return obs[0], reward, False, False, self._get_info(engine.terms[0].tolist())
 
-    def _duties(self, action: Any) -> tuple[tuple[float, ...], float, float]:
-        """Clipped action and the (supply, exhaust) duties it commands."""
-        if type(action) is np.ndarray and action.shape == self._action_shape:
-            values = action.tolist()  # float32 -> float is exact, as float64 would be
-        else:
-            act = np.asarray(action, dtype=np.float64).reshape(-1)
-            if act.shape != self._action_shape:
-                raise ValueError(f"action shape {act.shape} != {self._action_shape}")
-            values = act.tolist()
-        if self.action_mode == "signed":
-            u = values[0]
-            if u != u:
-                raise ValueError(f"action={action!r} contains NaN")
-            u = -1.0 if u < -1.0 else (1.0 if u > 1.0 else float(u))
-            return (u,), (u if u > 0.0 else 0.0), (-u if u < 0.0 else 0.0)
-        ds, de = values
-        if ds != ds or de != de:
-            raise ValueError(f"action={action!r} contains NaN")
-        ds = 0.0 if ds < 0.0 else (1.0 if ds > 1.0 else float(ds))
-        de = 0.0 if de < 0.0 else (1.0 if de > 1.0 else float(de))
-        return (ds, de), ds, de
-
-    # ---------------------------------------------------------- observation
-    def _ref_now(self) -> float:
-        return self._reference_list[min(self._k, self._last_ref_index)]
-
-    def _measure(self, position: float) -> float:
-        """The sensor reading of the true ``position`` [fraction of stroke]."""
-        x = position
-        if self._noise_std > 0.0:
-            x += self._noise_std * self.np_random.standard_normal()
-        if self.quantization_step > 0.0:
-            x = self.quantization_step * round(x / self.quantization_step)
-        return float(x)
-
-    def _get_obs(self, state: list[float]) -> np.ndarray:
-        ref = self._ref_now()
-        values = [self._measured, ref, ref - self._measured, *self._prev_action]
-        if self.include_coil_resistance:
-            values += self._measured_resistance.tolist()
-        if self.history:
-            values += self._pos_hist.tolist() + self._act_hist.ravel().tolist()
-        if self.privileged:
-            values += privileged_observation(state, self._privileged)
-        if len(values) > 64:  # long histories: numpy wins
-            obs = np.array(values)
-            return np.minimum(np.maximum(obs, self._obs_low), self._obs_high).astype(np.float32)
-        clipped = [lo if v < lo else (hi if v > hi else v) for v, (lo, hi) in zip(
-            values, self._obs_bounds, strict=False
-        )]  # fmt: skip
-        return np.array(clipped, np.float32)
-
-    def _get_info(
-        self, state: list[float], terms: dict[str, float], ds: float, de: float
-    ) -> dict[str, Any]:
+    def _get_info(self, terms: Any) -> dict[str, Any]:
         """The info dict (a :class:`~pneumo_env.envs.info.StepInfo`: cheap to deep-copy)."""
-        c_sup, c_exh = self._counts.tolist()
+        e = self._engine
+        c_sup, c_exh = e.counts[0].tolist()
+        ds, de = e.duties[0].tolist()
+        t_err, t_open, t_duty = terms
         return StepInfo({
-            "state": dict(zip(L.STATE_NAMES, state, strict=False)),  # a test keeps them in step
+            "state": dict(zip(L.STATE_NAMES, e.ys[0].tolist(), strict=True)),
             "openings": {"supply": c_sup, "exhaust": c_exh},
-            "reward_terms": terms,
+            "reward_terms": {"tracking_error": t_err, "valve_openings": t_open, "duty": t_duty},
             "duties": {"supply": ds, "exhaust": de},
-            "episode_params": self._episode_params.copy(),
-            "time_s": self._k * self._period,
+            "episode_params": e.episode_params[0].copy(),
+            "time_s": e.k.item(0) * e.period_s,
         })  # fmt: skip
 
     # --------------------------------------------------------------- render
-    def _log(self, state: list[float], ds: float, de: float) -> None:
+    def _log(self) -> None:
         if self.render_mode is not None:
-            t, x = self._k * self._period, state[L.X_CYL] / self._stroke
-            self._history_log.append((t, self._ref_now(), x, ds, de, state[L.P_CYL] / 1e5))
+            e = self._engine
+            y = e.ys[0]
+            self._render_log.append(
+                (
+                    e.k.item(0) * e.period_s,
+                    e.reference_now(0),
+                    y.item(L.X_CYL) / e.stroke_m,
+                    e.duties.item(0, 0),
+                    e.duties.item(0, 1),
+                    y.item(L.P_CYL) / 1e5,
+                )
+            )
 
     def render(self) -> np.ndarray | None:
         """Reference, position, duties and pressure over the episode so far."""
         if self.render_mode is None:
             gym.logger.warn("render() called without a render_mode; pass render_mode=...")
             return None
-        log = np.array(self._history_log).reshape(-1, len(rendering.LOG_COLUMNS))
+        log = np.array(self._render_log).reshape(-1, len(rendering.LOG_COLUMNS))
         if self.render_mode == "rgb_array":
             return rendering.draw_rgb(log)
         self._figure = rendering.draw_human(log, self._figure)

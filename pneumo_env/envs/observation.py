@@ -1,71 +1,181 @@
-"""Observation layout shared by the single and the vector env: bounds, privileged entries."""
+"""The observation layout: one object names every entry of the env's observation vector.
+
+:class:`ObservationLayout` is built from the env's observation options. The env's bounds
+(:meth:`ObservationLayout.bounds`), the engine that writes the observation, the classic
+controllers that read it and the residual wrapper that extends it all use it; nobody else
+counts indices.
+
+=========================  ======================  ==========================================
+slice                      size                    entry
+=========================  ======================  ==========================================
+``position``               1                       measured piston position [stroke]
+``reference``              1                       reference [stroke]
+``error``                  1                       reference − measured position [stroke]
+``previous_action``        action_dim              the previous (clipped) action
+``coil_resistance``        2 (option)              supply, exhaust coil resistance / R_0
+``position_history``       history                 measured positions of steps t−1 … t−h
+``action_history``         history · action_dim    actions of steps t−2 … t−h−1
+``privileged``             7 (option)              true plant states (see below)
+=========================  ======================  ==========================================
+
+Privileged entries (for an asymmetric critic): (P − P_atm)/(P_sup − P_atm), true position
+[stroke], piston velocity [stroke/period], supply and exhaust lift [plunger stroke], supply
+and exhaust current [V/R_0].
+"""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from gymnasium import spaces
 
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
 
+POSITION_BOUNDS = (-0.25, 1.25)
+"""Measured position [stroke]: a noisy sensor may read a little outside the stroke."""
+REFERENCE_BOUNDS = (0.0, 1.0)
+ERROR_BOUNDS = (-1.25, 1.25)
+RESISTANCE_BOUNDS = (0.0, 3.0)
+"""Coil resistance / nominal R_0 [-]: (5.1) from −273 °C to ~470 °C, with spread."""
+PRIVILEGED_NAMES = (
+    "pressure",
+    "true_position",
+    "piston_velocity",
+    "supply_lift",
+    "exhaust_lift",
+    "supply_current",
+    "exhaust_current",
+)
 PRIVILEGED_LOW = (-0.5, -0.1, -1.0, -0.5, -0.5, -1.0, -1.0)
 PRIVILEGED_HIGH = (1.5, 1.1, 1.0, 1.5, 1.5, 2.0, 2.0)
 
 
-def observation_bounds(
-    action_space: spaces.Box, include_coil_resistance: bool, history: int, privileged: bool
-) -> tuple[np.ndarray, np.ndarray]:
-    """Low and high float32 bounds of the observation, in the order of the env's table."""
-    alo, ahi = action_space.low.tolist(), action_space.high.tolist()
-    low = [-0.25, 0.0, -1.25, *alo]
-    high = [1.25, 1.0, 1.25, *ahi]
-    if include_coil_resistance:
-        low += [0.0, 0.0]
-        high += [3.0, 3.0]
-    low += [-0.25] * history + alo * history
-    high += [1.25] * history + ahi * history
-    if privileged:
-        low += PRIVILEGED_LOW
-        high += PRIVILEGED_HIGH
-    return np.array(low, np.float32), np.array(high, np.float32)
+@dataclass(frozen=True, slots=True)
+class ObservationLayout:
+    """Named slices of the observation vector for one set of observation options.
+
+    Args:
+        action_dim: 1 (signed action) or 2 (two-channel).
+        include_coil_resistance: the coil-resistance pair is observed.
+        history: number of past measured positions (and actions) observed.
+        privileged: the 7 true plant states are observed.
+    """
+
+    action_dim: int = 1
+    include_coil_resistance: bool = False
+    history: int = 0
+    privileged: bool = False
+
+    def __post_init__(self) -> None:
+        if self.action_dim not in (1, 2):
+            raise ValueError(f"ObservationLayout.action_dim={self.action_dim!r} must be 1 or 2")
+
+    @classmethod
+    def from_env_kwargs(cls, kwargs: dict[str, Any]) -> ObservationLayout:
+        """The layout an env built with these keyword arguments has (defaults elsewhere)."""
+        return cls(
+            action_dim=2 if kwargs.get("action_mode", "signed") == "two_channel" else 1,
+            include_coil_resistance=bool(kwargs.get("include_coil_resistance", False)),
+            history=int(kwargs.get("history", 0)),
+            privileged=bool(kwargs.get("privileged", False)),
+        )
+
+    # ------------------------------------------------------------------ slices
+    @property
+    def position(self) -> int:
+        return 0
+
+    @property
+    def reference(self) -> int:
+        return 1
+
+    @property
+    def error(self) -> int:
+        return 2
+
+    @property
+    def previous_action(self) -> slice:
+        return slice(3, 3 + self.action_dim)
+
+    @property
+    def coil_resistance(self) -> slice:
+        start = self.previous_action.stop
+        return slice(start, start + (2 if self.include_coil_resistance else 0))
+
+    @property
+    def position_history(self) -> slice:
+        start = self.coil_resistance.stop
+        return slice(start, start + self.history)
+
+    @property
+    def action_history(self) -> slice:
+        start = self.position_history.stop
+        return slice(start, start + self.history * self.action_dim)
+
+    @property
+    def privileged_states(self) -> slice:
+        start = self.action_history.stop
+        return slice(start, start + (len(PRIVILEGED_NAMES) if self.privileged else 0))
+
+    @property
+    def size(self) -> int:
+        return self.privileged_states.stop
+
+    # ------------------------------------------------------------------ bounds
+    def bounds(self, action_low: Any, action_high: Any) -> tuple[np.ndarray, np.ndarray]:
+        """Low and high float32 bounds, entry by entry."""
+        low = np.empty(self.size, np.float64)
+        high = np.empty(self.size, np.float64)
+        low[self.position], high[self.position] = POSITION_BOUNDS
+        low[self.reference], high[self.reference] = REFERENCE_BOUNDS
+        low[self.error], high[self.error] = ERROR_BOUNDS
+        low[self.previous_action], high[self.previous_action] = action_low, action_high
+        low[self.coil_resistance], high[self.coil_resistance] = RESISTANCE_BOUNDS
+        low[self.position_history], high[self.position_history] = POSITION_BOUNDS
+        low[self.action_history] = np.tile(action_low, self.history)
+        high[self.action_history] = np.tile(action_high, self.history)
+        low[self.privileged_states] = PRIVILEGED_LOW if self.privileged else ()
+        high[self.privileged_states] = PRIVILEGED_HIGH if self.privileged else ()
+        return low.astype(np.float32), high.astype(np.float32)
+
+    def offsets(self) -> np.ndarray:
+        """The slice starts as an int64 vector for the numba engine kernel (see ``kernels``)."""
+        return np.array(
+            [
+                self.action_dim,
+                self.coil_resistance.start,
+                1 if self.include_coil_resistance else 0,
+                self.position_history.start,
+                self.history,
+                self.action_history.start,
+                self.privileged_states.start,
+                1 if self.privileged else 0,
+                self.size,
+            ],
+            dtype=np.int64,
+        )
 
 
-def history_start(action_dim: int, include_coil_resistance: bool) -> int:
-    """Index of the first history entry (the measured position of step t−1) in the layout of
-    :func:`observation_bounds`: position, reference, error, previous action, coil pair."""
-    return 3 + action_dim + (2 if include_coil_resistance else 0)
+def privileged_constants(b: PlantParams) -> np.ndarray:
+    """Normalisers of the privileged entries, from the base (not the randomised) parameters.
 
-
-def privileged_constants(b: PlantParams) -> tuple[float, ...]:
-    """(P_atm, P_sup − P_atm, stroke, period, supply and exhaust plunger stroke, V/R_0 of each)."""
-    return (
-        b.atmospheric_pressure_pa,
-        b.supply_pressure_pa - b.atmospheric_pressure_pa,
-        b.cylinder.stroke_m,
-        b.period_s,
-        b.supply.stroke_m,
-        b.exhaust.stroke_m,
-        b.pwm_voltage_v / b.supply.coil_resistance_ohm,
-        b.pwm_voltage_v / b.exhaust.coil_resistance_ohm,
+    (P_atm, P_sup − P_atm, stroke, period, supply and exhaust plunger stroke, V/R_0 of each).
+    """
+    return np.array(
+        [
+            b.atmospheric_pressure_pa,
+            b.supply_pressure_pa - b.atmospheric_pressure_pa,
+            b.cylinder.stroke_m,
+            b.period_s,
+            b.supply.stroke_m,
+            b.exhaust.stroke_m,
+            b.pwm_voltage_v / b.supply.coil_resistance_ohm,
+            b.pwm_voltage_v / b.exhaust.coil_resistance_ohm,
+        ]
     )
 
 
-def privileged_observation(y: Any, c: tuple[float, ...]) -> list[Any]:
-    """The 7 privileged entries from a state ``y`` (floats, or columns of a batch ``ys.T``).
-
-    Args:
-        y: indexable by the :mod:`~pneumo_env.physics.layout` state indices.
-        c: :func:`privileged_constants` of the base parameters.
-    """
-    p_atm, p_span, stroke, period, sup_stroke, exh_stroke, i_sup, i_exh = c
-    return [
-        (y[L.P_CYL] - p_atm) / p_span,
-        y[L.X_CYL] / stroke,
-        y[L.V_CYL] * period / stroke,
-        y[L.X_SUP] / sup_stroke,
-        y[L.X_EXH] / exh_stroke,
-        y[L.I_SUP] / i_sup,
-        y[L.I_EXH] / i_exh,
-    ]
+# The state slots the privileged entries read, in PRIVILEGED_NAMES order.
+PRIVILEGED_STATES = (L.P_CYL, L.X_CYL, L.V_CYL, L.X_SUP, L.X_EXH, L.I_SUP, L.I_EXH)

@@ -17,8 +17,8 @@ import numpy as np
 
 import pneumo_env  # noqa: F401  (registers the IDs)
 
-DRIVING_CASE_ID = "PneumoDrivingCase-v0"
-STEP_TEST_ID = "PneumoActuator-v0"
+DRIVING_CASE_ID = "PneumoDrivingCase-v1"
+STEP_TEST_ID = "PneumoActuator-v1"
 DEFAULT_STEPS = (
     (0.0, 0.2), (0.2, 0.5), (0.5, 0.8), (0.8, 0.95), (0.95, 0.6),
     (0.6, 0.3), (0.3, 0.05), (0.5, 0.52), (0.5, 0.47),
@@ -76,6 +76,8 @@ def run_episode(
         obs, info = env.reset(seed=seed, options=reset_options)
         stroke = env.unwrapped.params.cylinder.stroke_m
         observe = getattr(policy, "observe", None)
+        if hasattr(policy, "bind"):
+            policy.bind(env)  # the policy reads this env's observation layout
         if hasattr(policy, "reset"):
             policy.reset()
         if observe is not None:

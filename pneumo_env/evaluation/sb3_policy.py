@@ -65,6 +65,12 @@ class SB3Policy:
         cfg = yaml.safe_load((self.run_dir / "config.yaml").read_text())
         return {"agent": self.name, "run_dir": str(self.run_dir), "config": cfg}
 
+    def bind(self, env: Any) -> SB3Policy:
+        """Check ``env`` is observed as in training (residual agents bind their base)."""
+        if self._residual is not None:
+            self._residual.bind(env)
+        return self
+
     def reset(self) -> None:
         """Forget the base controller's memory (residual agents; an MLP alone is stateless)."""
         if self._residual is not None:

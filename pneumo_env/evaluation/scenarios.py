@@ -29,7 +29,7 @@ from pneumo_env.params import PlantParams
 
 THESIS_WINDOWS_S = ((0.0, 40.0), (1260.0, 1360.0))
 """The time windows of Table 6.2 [s]."""
-RANDOMIZED_ID = "PneumoDrivingCaseRandomized-v0"
+RANDOMIZED_ID = "PneumoDrivingCaseRandomized-v1"
 
 
 def cycle_metrics(

@@ -8,6 +8,7 @@ import pneumo_env  # noqa: F401
 from agents.residual import ResidualConfig, ResidualPolicy, ResidualWrapper, augment, combine
 from agents.train import TrainConfig, train
 from baselines import make_policy
+from pneumo_env.envs.observation import ObservationLayout
 
 KW = {"history": 4, "include_coil_resistance": True, "episode_steps": 150}
 
@@ -20,7 +21,7 @@ class ZeroModel:
 
 
 def _run_plain(base, seed, n):
-    env = gym.make("PneumoActuatorRandomized-v0", **KW)
+    env = gym.make("PneumoActuatorRandomized-v1", **KW)
     obs, _ = env.reset(seed=seed)
     policy = make_policy(base, None)
     start, positions = True, []
@@ -35,7 +36,7 @@ def _run_plain(base, seed, n):
 @pytest.mark.parametrize("base", ["p_feedforward", "fuzzy_i"])
 def test_zero_correction_is_the_base_controller_step_for_step(base):
     n = 150
-    env = ResidualWrapper(gym.make("PneumoActuatorRandomized-v0", **KW), {"base": base})
+    env = ResidualWrapper(gym.make("PneumoActuatorRandomized-v1", **KW), {"base": base})
     obs, _ = env.reset(seed=7)
     assert obs.shape == (env.env.observation_space.shape[0] + 1,)
     positions = []
@@ -51,7 +52,7 @@ def test_wrapper_passes_both_env_checkers_and_bounds_the_observation():
     from gymnasium.utils.env_checker import check_env
     from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
-    env = ResidualWrapper(gym.make("PneumoActuatorRandomized-v0", **KW))
+    env = ResidualWrapper(gym.make("PneumoActuatorRandomized-v1", **KW))
     check_env(env, skip_render_check=True)
     sb3_check_env(env, warn=True)
     obs, _ = env.reset(seed=0)
@@ -66,11 +67,11 @@ def test_correction_is_added_scaled_and_the_sum_saturates():
     assert combine(np.array([-0.9]), np.array([-5.0]), 0.3)[0] == -1.0
     # |a| > 1 is clipped before scaling: at most `scale` of correction
     np.testing.assert_allclose(combine(np.array([0.0]), np.array([3.0]), 0.3), [0.3], atol=1e-7)
-    assert augment(np.zeros((2, 4)), np.ones((2, 1))).shape == (2, 5)
+    assert augment(np.zeros((2, 4)), np.ones((2, 1)), ObservationLayout()).shape == (2, 5)
 
 
 def test_wrapper_records_both_parts_of_the_duty():
-    env = ResidualWrapper(gym.make("PneumoActuatorRandomized-v0", **KW), {"scale": 0.5})
+    env = ResidualWrapper(gym.make("PneumoActuatorRandomized-v1", **KW), {"scale": 0.5})
     obs, _ = env.reset(seed=1)
     u_base = obs[-1]
     _, _, _, _, info = env.step(np.array([0.4], np.float32))
@@ -90,9 +91,9 @@ def test_bad_configs_name_the_field():
     with pytest.raises(ValueError, match="no field"):
         ResidualConfig.from_dict({"bas": "pid"})
     with pytest.raises(ValueError, match="signed action"):
-        ResidualWrapper(gym.make("PneumoActuator-v0", action_mode="two_channel"))
-    with pytest.raises(ValueError, match="needs env include_coil_resistance"):
-        ResidualWrapper(gym.make("PneumoActuator-v0"), {"base": "resistance_feedforward"})
+        ResidualWrapper(gym.make("PneumoActuator-v1", action_mode="two_channel"))
+    with pytest.raises(ValueError, match="needs include_coil_resistance=True"):
+        ResidualWrapper(gym.make("PneumoActuator-v1"), {"base": "resistance_feedforward"})
     with pytest.raises(ValueError, match="TrainConfig.residual"):
         TrainConfig(residual="fuzzy_i")
 
@@ -102,9 +103,9 @@ def test_residual_policy_with_zero_model_scores_as_the_base_in_the_harness():
 
     policy = ResidualPolicy(ZeroModel(), ResidualConfig(base="fuzzy_i"))
     kw = {"episode_steps": 200}
-    a = run_episode(policy, "PneumoActuatorRandomized-v0", seed=3, env_kwargs=kw)
+    a = run_episode(policy, "PneumoActuatorRandomized-v1", seed=3, env_kwargs=kw)
     b = run_episode(
-        make_policy("fuzzy_i", None), "PneumoActuatorRandomized-v0", seed=3, env_kwargs=kw
+        make_policy("fuzzy_i", None), "PneumoActuatorRandomized-v1", seed=3, env_kwargs=kw
     )
     np.testing.assert_array_equal(a.position, b.position)
     np.testing.assert_array_equal(a.action, b.action)
@@ -173,7 +174,7 @@ def test_learning_curves_share_a_panel_only_on_the_same_held_out_episodes():
 def test_magnified_errors_are_tanh_of_gain_times_error_of_each_measurement(kw):
     gain = 50.0
     env = ResidualWrapper(
-        gym.make("PneumoActuatorRandomized-v0", **kw), {"base": "fuzzy_i", "error_gain": gain}
+        gym.make("PneumoActuatorRandomized-v1", **kw), {"base": "fuzzy_i", "error_gain": gain}
     )
     n_plain = env.env.observation_space.shape[0]
     history = kw.get("history", 0)

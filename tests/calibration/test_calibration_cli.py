@@ -78,7 +78,7 @@ def test_calibrate_writes_loadable_params_report_and_plot(small_logs, tmp_path, 
     assert {r["name"] for r in rep["parameters"]} == set(CD.split(","))
     assert "Table 4.1" in (tmp_path / "fitted.report.md").read_text()
     assert (tmp_path / "fitted.validation.png").stat().st_size > 10_000
-    env = gym.make("PneumoActuator-v0", params=str(out))
+    env = gym.make("PneumoActuator-v1", params=str(out))
     obs, _ = env.reset(seed=0)
     obs, *_ = env.step(np.zeros(1, dtype=np.float32))
     assert np.all(np.isfinite(obs))

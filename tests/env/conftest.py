@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 
 import pneumo_env  # noqa: F401  (registers the IDs)
-from pneumo_env.registration import ENV_IDS
+from pneumo_env.registration import LATEST_ENV_IDS
 
 
-@pytest.fixture(params=ENV_IDS)
+@pytest.fixture(params=LATEST_ENV_IDS)
 def env_id(request: pytest.FixtureRequest) -> str:
     return request.param
 

@@ -10,11 +10,12 @@ import numpy as np
 import pytest
 
 from pneumo_env.envs import PneumoActuatorEnv
+from pneumo_env.envs.observation import ObservationLayout
 from pneumo_env.physics import layout as L
 from pneumo_env.randomization import TRAINING
 
 
-@pytest.mark.parametrize("env_id", ["PneumoActuator-v0", "PneumoActuatorRandomized-v0"])
+@pytest.mark.parametrize("env_id", ["PneumoActuator-v1", "PneumoActuatorRandomized-v1"])
 def test_same_seed_same_rollout_different_seed_differs(env_id: str, rollout) -> None:
     a = rollout(gym.make(env_id), seed=3, n=60)
     b = rollout(gym.make(env_id), seed=3, n=60)
@@ -25,7 +26,7 @@ def test_same_seed_same_rollout_different_seed_differs(env_id: str, rollout) -> 
 
 
 def test_reset_without_seed_continues_the_generator() -> None:
-    env = gym.make("PneumoActuator-v0")
+    env = gym.make("PneumoActuator-v1")
     first, _ = env.reset(seed=0)
     second, _ = env.reset()
     assert not np.array_equal(first, second)
@@ -33,7 +34,7 @@ def test_reset_without_seed_continues_the_generator() -> None:
 
 @pytest.mark.parametrize("clone", [copy.deepcopy, lambda e: pickle.loads(pickle.dumps(e))])
 def test_copy_mid_episode_continues_identically(clone) -> None:
-    env = gym.make("PneumoActuatorRandomized-v0", sensor_noise_std=0.01, history=2)
+    env = gym.make("PneumoActuatorRandomized-v1", sensor_noise_std=0.01, history=2)
     rng = np.random.default_rng(0)
     env.reset(seed=11)
     for _ in range(30):
@@ -96,8 +97,8 @@ def test_signed_action_drives_one_valve() -> None:
 
 def test_supply_raises_and_exhaust_lowers_the_piston() -> None:
     env = PneumoActuatorEnv()
-    env.reset(seed=0, options={"initial_position": 0.5})
-    x0 = env._state[L.X_CYL]
+    _, info = env.reset(seed=0, options={"initial_position": 0.5})
+    x0 = info["state"]["piston_position_m"]
     for _ in range(10):
         *_, info = env.step(np.array([1.0], np.float32))
     assert info["state"]["piston_position_m"] > x0
@@ -176,11 +177,10 @@ def test_history_shifts() -> None:
         {"action_mode": "two_channel", "include_coil_resistance": True},
     ],
 )
-def test_history_start_indexes_the_previous_measured_position(kw) -> None:
-    from pneumo_env.envs.observation import history_start
-
+def test_layout_position_history_indexes_the_previous_measured_position(kw) -> None:
     env = PneumoActuatorEnv(history=3, sensor_noise_std=0.01, **kw)
-    start = history_start(env.action_space.shape[0], kw.get("include_coil_resistance", False))
+    start = env.observation_layout.position_history.start
+    assert env.observation_layout == ObservationLayout.from_env_kwargs({"history": 3, **kw})
     np.testing.assert_array_equal(env.observation_space.low[start : start + 3], -0.25)
     obs, _ = env.reset(seed=1)
     for _ in range(4):

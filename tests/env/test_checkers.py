@@ -44,7 +44,7 @@ def test_unknown_kwarg_raises(env_id: str) -> None:
 
 
 def test_make_forwards_kwargs() -> None:
-    env = gym.make("PneumoActuator-v0", history=2, action_mode="two_channel")
+    env = gym.make("PneumoActuator-v1", history=2, action_mode="two_channel")
     assert env.action_space.shape == (2,)
     assert env.observation_space.shape == (3 + 2 + 2 + 2 * 2,)
 
@@ -54,7 +54,7 @@ def test_params_from_yaml(tmp_path) -> None:
 
     path = tmp_path / "plant.yaml"
     PlantParams().replace(supply_pressure_pa=7.5e5).to_yaml(path)
-    env = gym.make("PneumoActuator-v0", params=str(path))
+    env = gym.make("PneumoActuator-v1", params=str(path))
     _, info = env.reset(seed=0)
     assert info["episode_params"]["supply_pressure_pa"] == 7.5e5
 
@@ -62,7 +62,7 @@ def test_params_from_yaml(tmp_path) -> None:
 def test_make_vec_uses_native_vector_env() -> None:
     from pneumo_env.envs.vector import PneumoActuatorVectorEnv
 
-    envs = gym.make_vec("PneumoDrivingCase-v0", num_envs=2)
+    envs = gym.make_vec("PneumoDrivingCase-v1", num_envs=2)
     assert isinstance(envs.unwrapped, PneumoActuatorVectorEnv)
     assert envs.unwrapped.max_episode_steps == 90_000
 
@@ -71,10 +71,10 @@ _NO_TORCH = """
 import sys
 import gymnasium as gym
 import pneumo_env
-env = gym.make("PneumoActuatorRandomized-v0")
+env = gym.make("PneumoActuatorRandomized-v1")
 env.reset(seed=0)
 env.step(env.action_space.sample())
-vec = gym.make_vec("PneumoActuator-v0", num_envs=2)
+vec = gym.make_vec("PneumoActuator-v1", num_envs=2)
 vec.reset(seed=0)
 bad = [m for m in ("torch", "stable_baselines3", "matplotlib") if m in sys.modules]
 assert not bad, bad
@@ -113,7 +113,7 @@ import sys
 import gymnasium as gym
 import numpy as np
 import pneumo_env
-env = gym.make("PneumoActuator-v0")
+env = gym.make("PneumoActuator-v1")
 env.reset(seed=0)
 rng = np.random.default_rng(0)
 for _ in range(2000):

@@ -19,9 +19,9 @@ def _policy(kind: str, rng: np.random.Generator, k: int) -> np.ndarray:
 @pytest.mark.parametrize(
     ("env_id", "kind"),
     [
-        ("PneumoDrivingCaseRandomized-v0", "random"),
-        ("PneumoDrivingCase-v0", "saturated"),
-        ("PneumoDrivingCase-v0", "zero"),
+        ("PneumoDrivingCaseRandomized-v1", "random"),
+        ("PneumoDrivingCase-v1", "saturated"),
+        ("PneumoDrivingCase-v1", "zero"),
     ],
 )
 def test_full_driving_case_episode(env_id: str, kind: str) -> None:

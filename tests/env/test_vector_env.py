@@ -11,7 +11,7 @@ import pytest
 from pneumo_env.envs.vector import PneumoActuatorVectorEnv
 
 
-@pytest.mark.parametrize("env_id", ["PneumoActuator-v0", "PneumoActuatorRandomized-v0"])
+@pytest.mark.parametrize("env_id", ["PneumoActuator-v1", "PneumoActuatorRandomized-v1"])
 def test_vector_equals_single_envs(env_id: str) -> None:
     n, horizon, steps = 4, 9, 30
     kwargs = {"sensor_noise_std": 0.01, "history": 2}
@@ -66,9 +66,9 @@ def test_vector_bad_arguments() -> None:
 
 def test_native_vector_equals_gymnasium_sync_vector() -> None:
     n, horizon = 3, 6
-    native = gym.make_vec("PneumoActuatorRandomized-v0", num_envs=n, max_episode_steps=horizon)
+    native = gym.make_vec("PneumoActuatorRandomized-v1", num_envs=n, max_episode_steps=horizon)
     sync = gym.make_vec(
-        "PneumoActuatorRandomized-v0",
+        "PneumoActuatorRandomized-v1",
         num_envs=n,
         vectorization_mode="sync",
         max_episode_steps=horizon,
@@ -102,9 +102,9 @@ def _assert_same_info(a: dict, b: dict) -> None:
 @pytest.mark.parametrize(
     ("env_id", "kwargs"),
     [
-        ("PneumoActuator-v0", {}),
+        ("PneumoActuator-v1", {}),
         (
-            "PneumoActuatorRandomized-v0",
+            "PneumoActuatorRandomized-v1",
             {
                 "history": 3,
                 "privileged": True,
@@ -113,7 +113,7 @@ def _assert_same_info(a: dict, b: dict) -> None:
                 "quantization_step": 0.002,
             },
         ),
-        ("PneumoActuatorRandomized-v0", {"action_mode": "two_channel", "history": 1}),
+        ("PneumoActuatorRandomized-v1", {"action_mode": "two_channel", "history": 1}),
     ],
 )
 def test_native_info_and_options_equal_sync_vector(env_id: str, kwargs: dict) -> None:
@@ -149,5 +149,5 @@ def test_vector_render_rgb_array() -> None:
         vec.step(np.full((2, 1), 0.5, np.float32))
     frames = vec.render()
     assert len(frames) == 2 and frames[0].ndim == 3 and frames[0].dtype == np.uint8
-    assert len(vec.envs[0]._history_log) == 6
+    assert len(vec._render_logs[0]) == 6  # the reset and five steps
     vec.close()
