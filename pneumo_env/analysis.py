@@ -70,8 +70,26 @@ def _bisect(lo: float, hi: float, tol: float, goes_high) -> tuple[float, float]:
     return lo, hi
 
 
-def opening_duty(params: PlantParams, valve: str, pressure_pa: float, tol: float = 0.0025) -> float:
-    """Smallest duty at which the valve opens once per period (5.1, Figure 5.2), by bisection."""
+def opening_duty(
+    params: PlantParams,
+    valve: str,
+    pressure_pa: float,
+    tol: float = 0.0025,
+    lift_fraction: float | None = None,
+) -> float:
+    """Smallest duty at which the valve opens once per period (5.1, Figure 5.2), by bisection.
+
+    Args:
+        lift_fraction: the lift [fraction of the plunger stroke] that counts as open; default
+            the parameters' ``open_threshold_fraction`` (5 %: the plunger has left its seat).
+            0.9 asks for a plunger that reaches 90 % of its stroke (the bench saw flow, which
+            needs lift, not just a plunger off its seat).
+    """
+    if lift_fraction is not None:
+        params = params.replace(
+            supply=dataclasses.replace(params.supply, open_threshold_fraction=lift_fraction),
+            exhaust=dataclasses.replace(params.exhaust, open_threshold_fraction=lift_fraction),
+        )
     _, hi = _bisect(
         0.0,
         1.0,

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from pneumo_env import analysis as A
-from pneumo_env.params import PlantParams
+from pneumo_env.params import PlantParams, plant_params
 from pneumo_env.physics import layout as L
 from pneumo_env.plant import Plant
 
@@ -67,24 +67,41 @@ def plot_fill_vent(
     plt.close(fig)
 
 
-def measure_properties(params: PlantParams) -> list[tuple[str, str, str]]:
-    """(property, thesis, this plant) rows for the chapter-5 facts."""
+PULSE_DUTY = 0.40
+"""Duty of the Figure 5.7 pulses. The thesis gives none; 40 % is clearly above both valves'
+opening thresholds at both ends of the stroke by both criteria (v1: at most 34.8 % for a 90 %
+lift), so every pulse opens its valve. At 30 % the exhaust valve would sit on its own threshold
+near x = 0 (~30 %, thesis 6.6.1) and the pulses would test the threshold, not the flow."""
+
+
+def full_stroke_pressure_pa(params: PlantParams) -> float:
+    """Cylinder pressure that holds the piston at full stroke against the spring [Pa]."""
     c = params.cylinder
-    p_x0 = params.rest_pressure_pa
-    p_full = (
+    return (
         params.atmospheric_pressure_pa
         + (c.spring_rate_n_per_m * c.stroke_m + c.spring_preload_n) / c.piston_area_m2
     )
+
+
+def measure_properties(params: PlantParams) -> list[tuple[str, str, str]]:
+    """(property, thesis, this plant) rows for the chapter-5 facts."""
+    p_x0 = params.rest_pressure_pa
+    p_full = full_stroke_pressure_pa(params)
     rows = []
-    for valve, p_lo, p_hi in (("supply", p_x0, p_full), ("exhaust", p_x0, p_full)):
-        lo = A.opening_duty(params, valve, p_lo)
-        hi = A.opening_duty(params, valve, p_hi)
+    for valve in ("supply", "exhaust"):
         thesis = "~20 % / ~30 %" if valve == "supply" else "~30 % / ~20 %"
-        rows.append(
-            (f"{valve} valve opens at (x = 0 / full stroke)", thesis, f"{lo:.1%} / {hi:.1%}")
-        )
-        lim_lo = A.reclose_limit_duty(params, valve, p_lo)
-        lim_hi = A.reclose_limit_duty(params, valve, p_hi)
+        for lift, label in ((None, "leaves its seat (5 % lift)"), (0.9, "reaches 90 % lift")):
+            lo = A.opening_duty(params, valve, p_x0, lift_fraction=lift)
+            hi = A.opening_duty(params, valve, p_full, lift_fraction=lift)
+            rows.append(
+                (
+                    f"{valve} valve opens, plunger {label} (x = 0 / full stroke)",
+                    thesis,
+                    f"{lo:.1%} / {hi:.1%}",
+                )
+            )
+        lim_lo = A.reclose_limit_duty(params, valve, p_x0)
+        lim_hi = A.reclose_limit_duty(params, valve, p_full)
         rows.append(
             (
                 f"{valve} valve no longer re-closes above (x = 0 / full)",
@@ -107,20 +124,21 @@ def measure_properties(params: PlantParams) -> list[tuple[str, str, str]]:
             f"{A.pressure_when_piston_leaves_x0(params) / 1e5:.2f} bar",
         )
     )
-    sup = np.diff(A.pulse_steps(params, "supply", 0.3, 6)) * 1e3
-    exh = -np.diff(A.pulse_steps(params, "exhaust", 0.3, 6, start_position_m=c.stroke_m))[1:] * 1e3
+    stroke = params.cylinder.stroke_m
+    sup = np.diff(A.pulse_steps(params, "supply", PULSE_DUTY, 6)) * 1e3
+    exh = -np.diff(A.pulse_steps(params, "exhaust", PULSE_DUTY, 6, start_position_m=stroke))
     rows.append(
         (
-            "30 % supply pulse steps from x = 0 [mm] (Fig. 5.7)",
+            f"{PULSE_DUTY:.0%} supply pulse steps from x = 0 [mm] (Fig. 5.7)",
             "shrinking",
             " ".join(f"{v:.2f}" for v in sup),
         )
     )
     rows.append(
         (
-            "30 % exhaust pulse steps from full stroke [mm] (Fig. 5.7)",
+            f"{PULSE_DUTY:.0%} exhaust pulse steps from full stroke [mm] (Fig. 5.7)",
             "near-equal",
-            " ".join(f"{v:.2f}" for v in exh),
+            " ".join(f"{v:.2f}" for v in exh[1:] * 1e3),
         )
     )
     diode = params.replace(supply=dataclasses.replace(params.supply, off_phase="diode"))
@@ -133,6 +151,16 @@ def measure_properties(params: PlantParams) -> list[tuple[str, str, str]]:
         )
     )
     return rows
+
+
+def properties_table(versions: tuple[str, ...] = ("v1", "v0")) -> str:
+    """The Markdown table of :func:`measure_properties`, one column per plant version."""
+    columns = [measure_properties(plant_params(v)) for v in versions]
+    head = "| property | thesis | " + " | ".join(f"plant {v}" for v in versions) + " |"
+    lines = [head, "|---|---|" + "---|" * len(versions)]
+    for k, (name, thesis, _) in enumerate(columns[0]):
+        lines.append(f"| {name} | {thesis} | " + " | ".join(c[k][2] for c in columns) + " |")
+    return "\n".join(lines)
 
 
 COMPARISON_POLICIES = (
@@ -170,20 +198,18 @@ def run_comparison(out: Path, quick: bool = False) -> Path:
 
 def run(out: Path, quick: bool = False) -> Path:
     out.mkdir(parents=True, exist_ok=True)
-    params = PlantParams()
+    params = plant_params()
     t0 = time.perf_counter()
     plot_fill_vent(params, out / "fig5_6_fill_then_vent.png")
-    rows = measure_properties(params)
+    table = properties_table()
     params.to_yaml(out / "config.yaml")
     lines = [
-        "# Chapter-5 properties of the nominal plant",
+        "# Chapter-5 properties of the nominal plant (v1) and of v0",
         "",
         "Produced by `pneumo-env demo` (deterministic: no random draws).",
         "",
-        "| property | thesis | this plant |",
-        "|---|---|---|",
+        table,
     ]
-    lines += [f"| {a} | {b} | {c} |" for a, b, c in rows]
     lines += [
         "",
         f"Plot: `{out / 'fig5_6_fill_then_vent.png'}`; parameters: `{out / 'config.yaml'}`",

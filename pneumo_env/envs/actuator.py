@@ -11,6 +11,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
+from pneumo_env.envs import kernels as K
 from pneumo_env.envs import rendering
 from pneumo_env.envs.engine import EpisodeEngine
 from pneumo_env.envs.info import StepInfo
@@ -19,18 +20,17 @@ from pneumo_env.physics import layout as L
 
 __all__ = ["ACTION_MODES", "PneumoActuatorEnv", "resolve_params"]
 
-_ZERO_TERMS = (0.0, 0.0, 0.0)
-
 
 def as_action(action: Any, shape: tuple[int, ...], batch: int | None = None) -> np.ndarray:
-    """The action as a float64 array of exactly ``shape`` (``(batch, *shape)`` if batched).
+    """The action as a numeric array of exactly ``shape`` (``(batch, *shape)`` if batched).
 
     Accepts what the action space describes (an array or a nested sequence of numbers);
-    a string, a bool, ``None`` or any other shape raises naming what was expected.
+    a string, a bool, ``None`` or any other shape raises naming what was expected. A float
+    array of the right shape is used as it is (no copy; it is only read).
     """
     want = shape if batch is None else (batch, *shape)
     if type(action) is np.ndarray and action.shape == want and action.dtype.kind == "f":
-        return action.astype(np.float64, copy=False)
+        return action
     if action is None or isinstance(action, (str, bytes, bool, np.bool_)):
         raise TypeError(f"action={action!r} must be an array of shape {want} of numbers")
     arr = np.asarray(action)
@@ -191,35 +191,40 @@ class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
         self.params = engine.params[0]
         self._render_log = []
         self._log()
-        return engine.obs[0], self._get_info(_ZERO_TERMS)
+        return engine.obs[0], self._get_info()["info"]
 
     # -------------------------------------------------------------------- step
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         engine = self._engine
         if not engine.reset_done[0]:
             raise gym.error.ResetNeeded("call reset() before step()")
-        act = as_action(action, self._action_shape).reshape(1, -1)
-        obs = engine.step(act, self._active)
-        self._log()
-        if self.render_mode == "human" and engine.k[0] % 25 == 0:
-            self.render()
-        reward = engine.rewards.item(0)
-        return obs[0], reward, False, False, self._get_info(engine.terms[0].tolist())
+        obs = engine.step(as_action(action, self._action_shape).reshape(1, -1), self._active)
+        if self.render_mode is not None:
+            self._log()
+            if self.render_mode == "human" and engine.k[0] % 25 == 0:
+                self.render()
+        info = self._get_info()
+        return obs[0], info["reward"], False, False, info["info"]
 
-    def _get_info(self, terms: Any) -> dict[str, Any]:
-        """The info dict (a :class:`~pneumo_env.envs.info.StepInfo`: cheap to deep-copy)."""
+    def _get_info(self) -> dict[str, Any]:
+        """The step's reward and info dict (a :class:`~pneumo_env.envs.info.StepInfo`: cheap
+        to deep-copy)."""
         e = self._engine
-        c_sup, c_exh = e.counts[0].tolist()
-        ds, de = e.duties[0].tolist()
-        t_err, t_open, t_duty = terms
-        return StepInfo({
-            "state": dict(zip(L.STATE_NAMES, e.ys[0].tolist(), strict=True)),
+        ep = e.ep_row(0)
+        k, c_sup, c_exh = e.ints_row(0)
+        info = StepInfo({
+            "state": dict(zip(L.STATE_NAMES, e.ys[0].tolist())),  # noqa: B905 (same length)
             "openings": {"supply": c_sup, "exhaust": c_exh},
-            "reward_terms": {"tracking_error": t_err, "valve_openings": t_open, "duty": t_duty},
-            "duties": {"supply": ds, "exhaust": de},
+            "reward_terms": {
+                "tracking_error": ep[K.EP_TERMS],
+                "valve_openings": ep[K.EP_TERMS + 1],
+                "duty": ep[K.EP_TERMS + 2],
+            },
+            "duties": {"supply": ep[K.EP_DUTY], "exhaust": ep[K.EP_DUTY + 1]},
             "episode_params": e.episode_params[0].copy(),
-            "time_s": e.k.item(0) * e.period_s,
+            "time_s": k * e.period_s,
         })  # fmt: skip
+        return {"reward": ep[K.EP_REWARD], "info": info}
 
     # --------------------------------------------------------------- render
     def _log(self) -> None:

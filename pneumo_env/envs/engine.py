@@ -4,10 +4,9 @@
 references, each episode's random generator, step counters, the sensor reading, the action
 and position histories — as arrays over N episodes. :class:`~pneumo_env.envs.actuator.
 PneumoActuatorEnv` is its N = 1 face and :class:`~pneumo_env.envs.vector.
-PneumoActuatorVectorEnv` its N face; neither reaches into the other. One step is three
-calls: :func:`~pneumo_env.envs.kernels.actions_to_duties`, the plant batch step
-(:mod:`pneumo_env.physics.batch`) and :func:`~pneumo_env.envs.kernels.finish_step`
-(measurement, reward, observation).
+PneumoActuatorVectorEnv` its N face; neither reaches into the other. One step is one numba
+call, :func:`~pneumo_env.envs.kernels.engine_step`: actions to duties, the plant step,
+measurement, reward and observation of every episode.
 
 Random draws, in order, from episode ``i``'s generator: at reset the randomised parameters
 (:meth:`~pneumo_env.randomization.RandomizationConfig.sample`), the start position, the
@@ -27,7 +26,6 @@ from pneumo_env.envs.observation import ObservationLayout, privileged_constants
 from pneumo_env.envs.options import EnvOptions
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
-from pneumo_env.physics.batch import step_batch_masked
 from pneumo_env.plant import PlantError, rest_state
 from pneumo_env.randomization import episode_summary
 from pneumo_env.reward import REWARD_TERMS
@@ -57,15 +55,12 @@ class EpisodeEngine:
         self.layout = ObservationLayout(a, o.include_coil_resistance, o.history, o.privileged)
         low, high = self.layout.bounds(self.action_space.low, self.action_space.high)
         self.observation_space = spaces.Box(low, high, dtype=np.float32)
-        self._obs_low, self._obs_high = low.astype(np.float64), high.astype(np.float64)
-        self._act_low = self.action_space.low.astype(np.float64)
-        self._act_high = self.action_space.high.astype(np.float64)
-        self._off = self.layout.offsets()
-        self._priv = privileged_constants(self.base_params)
         self.period_s = self.base_params.period_s
         self.stroke_m = self.base_params.cylinder.stroke_m
         w = o.weights
-        cfg = np.zeros(K.N_CFG)
+        act_low, act_high = self.action_space.low, self.action_space.high
+        d, a = self.layout.size, o.action_dim
+        cfg = np.zeros(K.N_CFG_FIXED + 2 * d + 2 * a)
         cfg[K.C_STROKE] = self.stroke_m
         cfg[K.C_QUANTIZATION] = o.quantization_step
         cfg[K.C_W_ERROR] = w.error_weight
@@ -73,7 +68,13 @@ class EpisodeEngine:
         cfg[K.C_W_DUTY] = w.duty_weight
         cfg[K.C_SQUARED] = 1.0 if w.squared_error else 0.0
         cfg[K.C_SIGNED] = 1.0 if o.action_mode == "signed" else 0.0
+        cfg[K.C_PRIVILEGED : K.C_PRIVILEGED + 8] = privileged_constants(self.base_params)
+        starts = K.N_CFG_FIXED + np.array([0, d, 2 * d, 2 * d + a])
+        for start, values in zip(starts, (low, high, act_low, act_high), strict=True):
+            cfg[start : start + values.size] = values
         self._cfg = cfg
+        self._off = np.concatenate([self.layout.offsets(), starts]).astype(np.int64)
+        assert self._off.size == K.N_OFF
         self._nominal_p = self.base_params.to_array()
 
         h = o.history
@@ -83,19 +84,24 @@ class EpisodeEngine:
         self.ys = np.zeros((n, L.N_STATE))
         self.ps = np.tile(self._nominal_p, (n, 1))
         self.refs = np.zeros((n, 1))
-        self.k = np.zeros(n, dtype=np.int64)
-        self.noise_std = np.zeros(n)
-        self.measured = np.zeros(n)
-        self.resistance = np.zeros((n, 2))
-        self.prev_action = np.zeros((n, a))
-        self.pos_hist = np.zeros((n, h))
-        self.act_hist = np.zeros((n, h, a))
-        self.clipped = np.zeros((n, a))
-        self.duties = np.zeros((n, 2))
-        self.counts = np.zeros((n, 2), dtype=np.int64)
-        self.rewards = np.zeros(n)
-        self.terms = np.zeros((n, len(REWARD_TERMS)))
-        self.obs = np.zeros((n, self.layout.size), np.float32)
+        self._ep = np.zeros((n, K.N_EP))
+        self._ints = np.zeros((n, K.N_INT), dtype=np.int64)
+        self._hist = np.zeros((n, a + h + h * a))
+        self._clipped = np.zeros((n, a))
+        self._z = np.zeros(n)
+        self._bad = np.zeros(1, dtype=np.int64)
+        self._noisy: list[int] = []
+        # Named views into the packed arrays (they never move).
+        ep = self._ep
+        self.noise_std = ep[:, K.EP_NOISE_STD]
+        self.measured = ep[:, K.EP_MEASURED]
+        self.resistance = ep[:, K.EP_RESISTANCE : K.EP_RESISTANCE + 2]
+        self.rewards = ep[:, K.EP_REWARD]
+        self.terms = ep[:, K.EP_TERMS : K.EP_TERMS + len(REWARD_TERMS)]
+        self.duties = ep[:, K.EP_DUTY : K.EP_DUTY + 2]
+        self.k = self._ints[:, K.I_STEP]
+        self.counts = self._ints[:, K.I_OPENINGS : K.I_OPENINGS + 2]
+        self.obs = np.zeros((n, d), np.float32)
         self.reset_done = np.zeros(n, dtype=np.bool_)
         """True for the episodes that have been reset at least once."""
 
@@ -147,18 +153,16 @@ class EpisodeEngine:
         self.measured[i] = K.measure(
             self.ys[i, L.X_CYL] / self.stroke_m, self.noise_std[i], z, o.quantization_step
         )
-        self.prev_action[i] = 0.0
-        self.pos_hist[i] = self.measured[i]
-        self.act_hist[i] = 0.0
-        self.duties[i] = 0.0
-        self.counts[i] = 0
-        self.rewards[i] = 0.0
-        self.terms[i] = 0.0
+        a = o.action_dim
+        self._hist[i, :a] = 0.0  # previous action
+        self._hist[i, a : a + o.history] = self.measured[i]
+        self._hist[i, a + o.history :] = 0.0
+        K.idle_row(i, self._ep, self._ints)
+        self._noisy = [j for j in range(self.num_envs) if self.noise_std[j] > 0.0]
         self.reset_done[i] = True
         K.write_observation(
-            i, self.ys, self.refs, self.k, self.measured, self.prev_action, self.resistance,
-            self.pos_hist, self.act_hist, self._priv, self._off, self._obs_low,
-            self._obs_high, self.obs,
+            i, self.ys, self.refs, self._ep, self._ints, self._hist, self._cfg, self._off,
+            self.obs,
         )  # fmt: skip
 
     def _store_reference(self, i: int, ref: np.ndarray) -> None:
@@ -188,28 +192,34 @@ class EpisodeEngine:
             ValueError: an active row's action is NaN (the message names the row).
             PlantError: the integration of an episode failed.
         """
-        bad = K.actions_to_duties(
-            actions, self._cfg, active, self._act_low, self._act_high, self.clipped, self.duties
-        )
-        if bad >= 0:
-            raise ValueError(f"action {actions[bad].tolist()} of sub-env {bad} contains NaN")
-        status = step_batch_masked(self.ys, self.ps, self.duties, self.counts, active)
-        if status != 0:
-            raise PlantError(f"integrator failed with status {status} in the batch")
-        z = np.zeros(self.num_envs)
-        noise, rngs = self.noise_std, self.rngs
-        for i in range(self.num_envs):
-            if noise[i] > 0.0 and active[i]:
+        z = self._z
+        rngs = self.rngs
+        for i in self._noisy:
+            if active[i]:
                 z[i] = rngs[i].standard_normal()
         obs = np.empty_like(self.obs)
-        K.finish_step(
-            self.ys, active, self.clipped, self.duties, self.counts, z, self.noise_std,
-            self.refs, self.k, self.measured, self.prev_action, self.resistance,
-            self.pos_hist, self.act_hist, self._cfg, self._priv, self._off, self._obs_low,
-            self._obs_high, obs, self.rewards, self.terms,
+        status = K.engine_step(
+            self.ys, self.ps, self.refs, actions, self._clipped, z, active, self._ep,
+            self._ints, self._hist, self._cfg, self._off, obs, self._bad,
         )  # fmt: skip
+        if status != 0:
+            i = int(self._bad[0])
+            if status == K.STATUS_NAN_ACTION:
+                raise ValueError(f"action {actions[i].tolist()} of sub-env {i} contains NaN")
+            raise PlantError(
+                f"integrator failed with status {-status} in sub-env {i} at step "
+                f"{int(self.k[i])} (duties {self.duties[i].tolist()})"
+            )
         self.obs = obs
         return obs
+
+    def ep_row(self, i: int) -> list[float]:
+        """Episode ``i``'s scalars as floats, indexed by the ``kernels.EP_*`` columns."""
+        return self._ep[i].tolist()
+
+    def ints_row(self, i: int) -> list[int]:
+        """Episode ``i``'s step counter and openings, indexed by the ``kernels.I_*`` columns."""
+        return self._ints[i].tolist()
 
     def reference_now(self, i: int) -> float:
         """The reference episode ``i`` shows now [fraction of stroke]."""

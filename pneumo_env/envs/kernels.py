@@ -1,11 +1,16 @@
-"""Numba kernels of the episode engine: actions to duties, measurement, reward, observation.
+"""Numba kernels of the episode engine: one env step for N episodes in one call.
 
-The plant itself is stepped by :mod:`pneumo_env.physics.batch`; these kernels do the rest of
-one env step for N episodes at once, so the single env (N = 1) and the vector env share every
-line of the step arithmetic. Arrays are indexed by episode (row) first.
+The single env (N = 1) and the vector env share every line of the step arithmetic here:
+actions to duties, the plant step (:func:`~pneumo_env.physics.integrator.step_period`), the
+sensor reading, the reward and the observation. Arrays are indexed by episode (row) first
+and packed so that a call unboxes few arrays:
 
-``cfg`` (float64) holds the step constants, named by the ``C_*`` slots below; ``off`` (int64)
-holds the observation layout of :meth:`~pneumo_env.envs.observation.ObservationLayout.offsets`.
+* ``ep`` (float64, N × N_EP): per-episode scalars, columns ``EP_*``;
+* ``ints`` (int64, N × N_INT): step counter and this step's openings, columns ``I_*``;
+* ``hist`` (float64, N × (a + h + h·a)): previous action, position history, action history;
+* ``cfg`` (float64): constants, slots ``C_*`` and the bound vectors at the offsets in ``off``;
+* ``off`` (int64): the observation layout (:meth:`~pneumo_env.envs.observation.
+  ObservationLayout.offsets`) followed by the ``cfg`` offsets, slots ``O_*``.
 """
 
 from __future__ import annotations
@@ -15,8 +20,23 @@ from numba import njit
 
 from pneumo_env.envs.observation import PRIVILEGED_STATES
 from pneumo_env.physics import layout as L
+from pneumo_env.physics.integrator import N_TRACE_COLS, step_period
 
-# cfg slots
+# ep columns: per-episode scalars
+EP_NOISE_STD = 0  # fraction of stroke, std of this episode's sensor noise
+EP_MEASURED = 1  # fraction of stroke, the latest sensor reading
+EP_RESISTANCE = 2  # 2 columns: supply, exhaust coil resistance / R_0 as measured (5.2)
+EP_REWARD = 4  # the reward of the latest step
+EP_TERMS = 5  # 3 columns: the reward's cost terms (pneumo_env.reward.REWARD_TERMS)
+EP_DUTY = 8  # 2 columns: supply, exhaust duty applied in the latest step
+N_EP = 10
+
+# ints columns
+I_STEP = 0  # steps taken in this episode
+I_OPENINGS = 1  # 2 columns: supply, exhaust openings in the latest step
+N_INT = 3
+
+# cfg slots (constants)
 C_STROKE = 0  # m, piston stroke of the base parameters (positions are fractions of it)
 C_QUANTIZATION = 1  # fraction of stroke, sensor quantisation step (0: none)
 C_W_ERROR = 2  # reward weights, see pneumo_env.reward
@@ -24,9 +44,10 @@ C_W_OPENING = 3
 C_W_DUTY = 4
 C_SQUARED = 5  # 1: charge e² instead of |e|
 C_SIGNED = 6  # 1: signed action (6.1)-(6.2), 0: two-channel
-N_CFG = 7
+C_PRIVILEGED = 7  # 8 slots: observation.privileged_constants
+N_CFG_FIXED = 15
 
-# off slots (ObservationLayout.offsets)
+# off slots: ObservationLayout.offsets() ...
 O_ACTION_DIM = 0
 O_RESISTANCE = 1
 O_HAS_RESISTANCE = 2
@@ -36,42 +57,18 @@ O_ACT_HISTORY = 5
 O_PRIVILEGED = 6
 O_HAS_PRIVILEGED = 7
 O_SIZE = 8
+# ... then where the bound vectors start in cfg
+O_OBS_LOW = 9
+O_OBS_HIGH = 10
+O_ACT_LOW = 11
+O_ACT_HIGH = 12
+N_OFF = 13
 
-# privileged-constant slots (observation.privileged_constants)
+# privileged-constant slots (observation.privileged_constants), relative to C_PRIVILEGED
 _P_ATM, _P_SPAN, _STROKE, _PERIOD, _SUP_STROKE, _EXH_STROKE, _I_SUP, _I_EXH = range(8)
 
-
-@njit(cache=True, error_model="numpy")
-def actions_to_duties(actions, cfg, active, low, high, clipped, duties):
-    """Clip the (N, a) actions to the box and write the (supply, exhaust) duties.
-
-    Signed mode (thesis (6.1)-(6.2)): ``u > 0`` drives the supply valve with duty ``u``,
-    ``u < 0`` the exhaust valve with duty ``|u|``. Rows that are not ``active`` (an
-    autoresetting sub-env) get zero duties.
-
-    Returns:
-        The first active row whose action holds a NaN, or −1.
-    """
-    n, a = actions.shape
-    signed = cfg[C_SIGNED] > 0.5
-    for i in range(n):
-        duties[i, 0] = 0.0
-        duties[i, 1] = 0.0
-        if not active[i]:
-            continue
-        for j in range(a):
-            v = actions[i, j]
-            if v != v:
-                return i
-            clipped[i, j] = low[j] if v < low[j] else (high[j] if v > high[j] else v)
-        if signed:
-            u = clipped[i, 0]
-            duties[i, 0] = u if u > 0.0 else 0.0
-            duties[i, 1] = -u if u < 0.0 else 0.0
-        else:
-            duties[i, 0] = clipped[i, 0]
-            duties[i, 1] = clipped[i, 1]
-    return -1
+STATUS_NAN_ACTION = -100
+"""Returned by :func:`engine_step` when an active row's action is NaN (row in ``bad``)."""
 
 
 @njit(cache=True, error_model="numpy")
@@ -87,85 +84,165 @@ def measure(position, noise_std, z, quantization):
 
 
 @njit(cache=True, error_model="numpy")
-def write_observation(i, ys, refs, k, measured, prev_action, resistance, pos_hist, act_hist,
-                      priv, off, low, high, obs):  # fmt: skip
-    """Row ``i`` of the observation, clipped to its bounds (layout: ``envs.observation``)."""
-    d = off[O_SIZE]
-    buf = np.empty(d)
-    ref = refs[i, min(k[i], refs.shape[1] - 1)]
-    buf[0] = measured[i]
-    buf[1] = ref
-    buf[2] = ref - measured[i]
+def prepare_row(i, acts, clipped, ep, cfg, off):
+    """Clip row ``i``'s action to the box and set its duties; False if the action is NaN.
+
+    Signed mode (thesis (6.1)-(6.2)): ``u > 0`` drives the supply valve with duty ``u``,
+    ``u < 0`` the exhaust valve with duty ``|u|``.
+    """
     a = off[O_ACTION_DIM]
+    lo = off[O_ACT_LOW]
+    hi = off[O_ACT_HIGH]
     for j in range(a):
-        buf[3 + j] = prev_action[i, j]
-    if off[O_HAS_RESISTANCE] == 1:
-        buf[off[O_RESISTANCE]] = resistance[i, 0]
-        buf[off[O_RESISTANCE] + 1] = resistance[i, 1]
-    h = off[O_HISTORY]
-    for j in range(h):
-        buf[off[O_POS_HISTORY] + j] = pos_hist[i, j]
-        for m in range(a):
-            buf[off[O_ACT_HISTORY] + j * a + m] = act_hist[i, j, m]
-    if off[O_HAS_PRIVILEGED] == 1:
-        s = off[O_PRIVILEGED]
-        y = ys[i]
-        buf[s + 0] = (y[PRIVILEGED_STATES[0]] - priv[_P_ATM]) / priv[_P_SPAN]
-        buf[s + 1] = y[PRIVILEGED_STATES[1]] / priv[_STROKE]
-        buf[s + 2] = y[PRIVILEGED_STATES[2]] * priv[_PERIOD] / priv[_STROKE]
-        buf[s + 3] = y[PRIVILEGED_STATES[3]] / priv[_SUP_STROKE]
-        buf[s + 4] = y[PRIVILEGED_STATES[4]] / priv[_EXH_STROKE]
-        buf[s + 5] = y[PRIVILEGED_STATES[5]] / priv[_I_SUP]
-        buf[s + 6] = y[PRIVILEGED_STATES[6]] / priv[_I_EXH]
-    for j in range(d):
-        v = buf[j]
-        obs[i, j] = low[j] if v < low[j] else (high[j] if v > high[j] else v)
+        v = acts[i, j]
+        if v != v:
+            return False
+        low = cfg[lo + j]
+        high = cfg[hi + j]
+        clipped[i, j] = low if v < low else (high if v > high else v)
+    if cfg[C_SIGNED] > 0.5:
+        u = clipped[i, 0]
+        ep[i, EP_DUTY] = u if u > 0.0 else 0.0
+        ep[i, EP_DUTY + 1] = -u if u < 0.0 else 0.0
+    else:
+        ep[i, EP_DUTY] = clipped[i, 0]
+        ep[i, EP_DUTY + 1] = clipped[i, 1]
+    return True
 
 
 @njit(cache=True, error_model="numpy")
-def finish_step(ys, active, clipped, duties, counts, z, noise_std, refs, k, measured,
-                prev_action, resistance, pos_hist, act_hist, cfg, priv, off, low, high,
-                obs, rewards, terms):  # fmt: skip
-    """Everything of one env step after the plant step, for the ``active`` rows.
-
-    Advances the step counter, shifts the histories, measures the position (sensor noise
-    ``z`` drawn by the caller from each episode's generator), computes the reward
-    ``−(w_err·|e| + w_open·openings + w_duty·|u|)`` of :mod:`pneumo_env.reward` with the true
-    error ``e = reference − position`` after the step, and writes the observation. Inactive
-    rows get zero reward and terms (their observation is written by the reset).
-    """
-    n = ys.shape[0]
+def write_observation(i, ys, refs, ep, ints, hist, cfg, off, obs):
+    """Row ``i`` of the observation, clipped to its bounds (layout: ``envs.observation``)."""
+    d = off[O_SIZE]
     a = off[O_ACTION_DIM]
     h = off[O_HISTORY]
-    stroke = cfg[C_STROKE]
-    for i in range(n):
-        if not active[i]:
-            rewards[i] = 0.0
-            terms[i, 0] = 0.0
-            terms[i, 1] = 0.0
-            terms[i, 2] = 0.0
-            continue
-        k[i] += 1
-        for j in range(h - 1, 0, -1):
-            pos_hist[i, j] = pos_hist[i, j - 1]
-            for m in range(a):
-                act_hist[i, j, m] = act_hist[i, j - 1, m]
-        if h > 0:
-            pos_hist[i, 0] = measured[i]
-            for m in range(a):
-                act_hist[i, 0, m] = prev_action[i, m]
+    buf = np.empty(d)
+    ref = refs[i, min(ints[i, I_STEP], refs.shape[1] - 1)]
+    m = ep[i, EP_MEASURED]
+    buf[0] = m
+    buf[1] = ref
+    buf[2] = ref - m
+    for j in range(a):
+        buf[3 + j] = hist[i, j]  # previous action
+    if off[O_HAS_RESISTANCE] == 1:
+        buf[off[O_RESISTANCE]] = ep[i, EP_RESISTANCE]
+        buf[off[O_RESISTANCE] + 1] = ep[i, EP_RESISTANCE + 1]
+    for j in range(h):
+        buf[off[O_POS_HISTORY] + j] = hist[i, a + j]
+    for j in range(h * a):
+        buf[off[O_ACT_HISTORY] + j] = hist[i, a + h + j]
+    if off[O_HAS_PRIVILEGED] == 1:
+        s = off[O_PRIVILEGED]
+        c = C_PRIVILEGED
+        y = ys[i]
+        buf[s + 0] = (y[PRIVILEGED_STATES[0]] - cfg[c + _P_ATM]) / cfg[c + _P_SPAN]
+        buf[s + 1] = y[PRIVILEGED_STATES[1]] / cfg[c + _STROKE]
+        buf[s + 2] = y[PRIVILEGED_STATES[2]] * cfg[c + _PERIOD] / cfg[c + _STROKE]
+        buf[s + 3] = y[PRIVILEGED_STATES[3]] / cfg[c + _SUP_STROKE]
+        buf[s + 4] = y[PRIVILEGED_STATES[4]] / cfg[c + _EXH_STROKE]
+        buf[s + 5] = y[PRIVILEGED_STATES[5]] / cfg[c + _I_SUP]
+        buf[s + 6] = y[PRIVILEGED_STATES[6]] / cfg[c + _I_EXH]
+    lo = off[O_OBS_LOW]
+    hi = off[O_OBS_HIGH]
+    for j in range(d):
+        v = buf[j]
+        low = cfg[lo + j]
+        high = cfg[hi + j]
+        obs[i, j] = low if v < low else (high if v > high else v)
+
+
+@njit(cache=True, error_model="numpy")
+def finish_row(i, ys, refs, clipped, z, ep, ints, hist, cfg, off, obs):
+    """Everything of row ``i``'s step after the plant step.
+
+    Advances the step counter, shifts the histories, measures the position (sensor noise
+    ``z[i]`` drawn by the caller from the episode's generator), computes the reward
+    ``−(w_err·|e| + w_open·openings + w_duty·|u|)`` of :mod:`pneumo_env.reward` with the true
+    error ``e = reference − position`` after the step, and writes the observation.
+    """
+    a = off[O_ACTION_DIM]
+    h = off[O_HISTORY]
+    ints[i, I_STEP] += 1
+    # histories: positions t-1..t-h at a.., actions t-2..t-h-1 at a+h.. (a entries each)
+    for j in range(h - 1, 0, -1):
+        hist[i, a + j] = hist[i, a + j - 1]
         for m in range(a):
-            prev_action[i, m] = clipped[i, m]
-        position = ys[i, L.X_CYL] / stroke
-        measured[i] = measure(position, noise_std[i], z[i], cfg[C_QUANTIZATION])
-        error = refs[i, min(k[i], refs.shape[1] - 1)] - position
-        e = error * error if cfg[C_SQUARED] > 0.5 else abs(error)
-        t0 = cfg[C_W_ERROR] * e
-        t1 = cfg[C_W_OPENING] * (counts[i, 0] + counts[i, 1])
-        t2 = cfg[C_W_DUTY] * (duties[i, 0] + duties[i, 1])
-        terms[i, 0] = t0
-        terms[i, 1] = t1
-        terms[i, 2] = t2
-        rewards[i] = -(t0 + t1 + t2)
-        write_observation(i, ys, refs, k, measured, prev_action, resistance, pos_hist,
-                          act_hist, priv, off, low, high, obs)  # fmt: skip
+            hist[i, a + h + j * a + m] = hist[i, a + h + (j - 1) * a + m]
+    if h > 0:
+        hist[i, a] = ep[i, EP_MEASURED]
+        for m in range(a):
+            hist[i, a + h + m] = hist[i, m]
+    for m in range(a):
+        hist[i, m] = clipped[i, m]
+    position = ys[i, L.X_CYL] / cfg[C_STROKE]
+    ep[i, EP_MEASURED] = measure(position, ep[i, EP_NOISE_STD], z[i], cfg[C_QUANTIZATION])
+    error = refs[i, min(ints[i, I_STEP], refs.shape[1] - 1)] - position
+    e = error * error if cfg[C_SQUARED] > 0.5 else abs(error)
+    t0 = cfg[C_W_ERROR] * e
+    t1 = cfg[C_W_OPENING] * (ints[i, I_OPENINGS] + ints[i, I_OPENINGS + 1])
+    t2 = cfg[C_W_DUTY] * (ep[i, EP_DUTY] + ep[i, EP_DUTY + 1])
+    ep[i, EP_TERMS] = t0
+    ep[i, EP_TERMS + 1] = t1
+    ep[i, EP_TERMS + 2] = t2
+    ep[i, EP_REWARD] = -(t0 + t1 + t2)
+    write_observation(i, ys, refs, ep, ints, hist, cfg, off, obs)
+
+
+@njit(cache=True, error_model="numpy")
+def idle_row(i, ep, ints):
+    """An inactive row (an autoresetting sub-env): zero duties, openings, reward and terms."""
+    for j in range(2):
+        ep[i, EP_DUTY + j] = 0.0
+        ints[i, I_OPENINGS + j] = 0
+    ep[i, EP_REWARD] = 0.0
+    for j in range(3):
+        ep[i, EP_TERMS + j] = 0.0
+
+
+@njit(cache=True, error_model="numpy")
+def prepare(acts, clipped, active, ep, ints, cfg, off, bad):
+    """:func:`prepare_row` for every active row (idle ones zeroed); False on a NaN action,
+    whose row goes to ``bad[0]``."""
+    for i in range(acts.shape[0]):
+        if not active[i]:
+            idle_row(i, ep, ints)
+        elif not prepare_row(i, acts, clipped, ep, cfg, off):
+            bad[0] = i
+            return False
+    return True
+
+
+@njit(cache=True, error_model="numpy")
+def finish(ys, refs, clipped, z, active, ep, ints, hist, cfg, off, obs):
+    """:func:`finish_row` for every active row."""
+    for i in range(ys.shape[0]):
+        if active[i]:
+            finish_row(i, ys, refs, clipped, z, ep, ints, hist, cfg, off, obs)
+
+
+@njit(cache=True, error_model="numpy")
+def engine_step(ys, ps, refs, acts, clipped, z, active, ep, ints, hist, cfg, off, obs, bad):
+    """One env step of every active row, serially: actions, plant, measurement, reward, obs.
+
+    Returns:
+        0, or :data:`STATUS_NAN_ACTION` (row in ``bad[0]``, nothing stepped), or the negative
+        status of a failed integration (:mod:`pneumo_env.physics.integrator`, row in
+        ``bad[0]``).
+    """
+    if not prepare(acts, clipped, active, ep, ints, cfg, off, bad):
+        return STATUS_NAN_ACTION
+    trace = np.empty((0, N_TRACE_COLS))
+    ntrace = np.zeros(1, dtype=np.int64)
+    for i in range(ys.shape[0]):
+        if not active[i]:
+            continue
+        ints[i, I_OPENINGS] = 0
+        ints[i, I_OPENINGS + 1] = 0
+        status = step_period(
+            ys[i], ps[i], ep[i, EP_DUTY], ep[i, EP_DUTY + 1], ints[i, I_OPENINGS:], trace, ntrace
+        )
+        if status < 0:
+            bad[0] = i
+            return status
+    finish(ys, refs, clipped, z, active, ep, ints, hist, cfg, off, obs)
+    return 0

@@ -139,7 +139,7 @@ class EnvOptions:
         set_(self, "history", _int("history", self.history, 0, MAX_HISTORY))
         for name in ("error_weight", "opening_weight", "duty_weight"):
             set_(self, name, _float(name, getattr(self, name), 0.0, math.inf))
-        self.weights  # validates the weights' range
+        _ = self.weights  # RewardWeights validates the weights' range
 
     @property
     def weights(self) -> RewardWeights:
