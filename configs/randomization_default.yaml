@@ -12,3 +12,5 @@ randomization:
   supply_pressure_pa: [7.0e5, 8.5e5]          # Pa absolute (nominal 8.2e5)
   friction_scale: [0.5, 1.5]                  # factor on static, Coulomb and viscous friction
   sensor_noise_std: [0.0, 0.005]              # fraction of stroke
+  infeasible: redraw                          # draw again if the plant cannot reach the stroke
+                                              # range (pneumo_env.feasibility); or "report"

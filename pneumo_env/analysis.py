@@ -8,6 +8,7 @@ demo prints them.
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 
@@ -187,3 +188,70 @@ def pressure_when_piston_leaves_x0(params: PlantParams, duty: float = 0.3) -> fl
         if moving.size:
             return float(tr[moving[0] - 1, 1 + L.P_CYL])
     raise RuntimeError("the piston never left x = 0 within 50 periods")
+
+
+def opens_within(
+    params: PlantParams, valve: str, duty: float, pressure_pa: float, periods: int = 4
+) -> bool:
+    """True if the seated valve, coil dead, opens within ``periods`` periods at a fixed pressure.
+
+    Unlike :func:`openings_per_period` this is monotone in the duty: a valve held open above
+    its re-close limit (5.1) still counts, so it can be bisected at any pressure.
+    """
+    k = _valve_index(valve)
+    plant = _fixed_pressure_plant(params, pressure_pa)
+    duties = (duty, 0.0) if k == 0 else (0.0, duty)
+    return any(plant.step(*duties).openings[k] > 0 for _ in range(periods))
+
+
+def first_opening_duty(
+    params: PlantParams, valve: str, pressure_pa: float, periods: int = 4, tol: float = 0.0025
+) -> float:
+    """Smallest duty at which the valve opens within ``periods`` periods; NaN if not at 100 %."""
+    if not opens_within(params, valve, 1.0, pressure_pa, periods):
+        return float("nan")
+    _, hi = _bisect(0.0, 1.0, tol, lambda d: opens_within(params, valve, d, pressure_pa, periods))
+    return hi
+
+
+@dataclasses.dataclass(frozen=True, slots=True)
+class StrokeEndDuties:
+    """Opening duties at the worst-case rest pressure at each end of the stroke.
+
+    The pressures are P_eq(x) ± F_s/A_cyl with P_eq(x) = P_atm + (F_cylpld + k_cyl·x)/A_cyl:
+    (2.23) at rest with the static friction F_s of (2.24) against the move. The supply valve
+    must open at the top of that band to move the piston up, the exhaust at its bottom to move
+    it down. A duty is NaN where the valve does not open within 4 periods even at 100 % duty, or
+    where the pressure lies outside (P_atm, P_sup) so the valve could not move the piston.
+    """
+
+    supply_retracted: float
+    """[-] supply valve at x = 0, P = P_eq(0) + F_s/A_cyl: lifting the piston off its stop."""
+    supply_extended: float
+    """[-] supply valve at x = x_cyl,max, P = P_eq(x_max) + F_s/A_cyl: reaching full stroke."""
+    exhaust_retracted: float
+    """[-] exhaust valve at x = 0, P = P_eq(0) − F_s/A_cyl: venting onto the x = 0 stop."""
+    exhaust_extended: float
+    """[-] exhaust valve at x = x_cyl,max, P = P_eq(x_max) − F_s/A_cyl: leaving full stroke."""
+    pressures_pa: tuple[float, float, float, float]
+    """[Pa] absolute, the four pressures above in the same order."""
+
+
+def stroke_end_opening_duties(params: PlantParams, tol: float = 0.0025) -> StrokeEndDuties:
+    """Simulated :class:`StrokeEndDuties` of ``params`` (each duty bisected to ``tol``)."""
+    c = params.cylinder
+    p_atm, p_sup = params.atmospheric_pressure_pa, params.supply_pressure_pa
+    friction = c.static_friction_n / c.piston_area_m2
+    duties, pressures = [], []
+    for valve, x, sign in (
+        ("supply", 0.0, 1.0),
+        ("supply", c.stroke_m, 1.0),
+        ("exhaust", 0.0, -1.0),
+        ("exhaust", c.stroke_m, -1.0),
+    ):
+        balance = p_atm + (c.spring_preload_n + c.spring_rate_n_per_m * x) / c.piston_area_m2
+        pressure = balance + sign * friction
+        pressures.append(pressure)
+        inside = p_atm < pressure < p_sup
+        duties.append(first_opening_duty(params, valve, pressure, tol=tol) if inside else math.nan)
+    return StrokeEndDuties(*duties, pressures_pa=tuple(pressures))

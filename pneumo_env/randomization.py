@@ -17,6 +17,14 @@ What varies and why (thesis chapter 5):
 * supply pressure (5.4) and cylinder friction (4.3: "the friction in the cylinder has great
   influence");
 * the position sensor's noise.
+
+Some draws give a plant that no reference-following controller can steer over the stroke (a hot
+exhaust coil with a stiff spring cannot open at low cylinder pressure, so the piston cannot be
+vented to x = 0): :func:`pneumo_env.feasibility.assess` finds them in closed form, and
+``infeasible`` says whether :meth:`RandomizationConfig.sample` draws again ("redraw", the
+default) or keeps them ("report"). Either way :func:`episode_summary` carries the verdict.
+A redraw continues from the same generator, so a seed still fixes the episode, and it gives the
+same episode as without the check unless the first draw was infeasible.
 """
 
 from __future__ import annotations
@@ -29,11 +37,18 @@ from typing import Any
 
 import numpy as np
 
+from pneumo_env.feasibility import Feasibility, assess
 from pneumo_env.params import PlantParams, ValveParams
 
 ABSOLUTE_ZERO_C = -273.15
 MAX_COIL_C = 1000.0 + ABSOLUTE_ZERO_C  # ValveParams.coil_temperature_k <= 1000 K
 Range = tuple[float, float]
+INFEASIBLE_POLICIES = ("redraw", "report")
+_POLICY_FIELDS = ("infeasible", "max_draws")
+
+
+class InfeasibleRandomizationError(ValueError):
+    """``infeasible="redraw"`` found no feasible plant within ``max_draws`` draws."""
 
 
 def _as_range(owner: str, name: str, value: Any, lo: float, hi: float) -> Range | None:
@@ -74,6 +89,12 @@ class RandomizationConfig:
     """(low, high) factor [-] on the cylinder's static, Coulomb and viscous friction."""
     sensor_noise_std: Range | None = None
     """(low, high) of the position sensor noise std [fraction of stroke]; None = the env's."""
+    infeasible: str = "redraw"
+    """What :meth:`sample` does with a draw that :func:`~pneumo_env.feasibility.assess` finds
+    infeasible: ``"redraw"`` draws again from the same generator (up to ``max_draws`` draws in
+    all), ``"report"`` keeps it; :func:`episode_summary` marks it either way."""
+    max_draws: int = 1000
+    """Most draws [-] ``"redraw"`` makes before it raises :class:`InfeasibleRandomizationError`."""
 
     def __post_init__(self) -> None:
         owner = "RandomizationConfig"
@@ -100,11 +121,18 @@ class RandomizationConfig:
             s = getattr(self, name)
             if not (isinstance(s, (int, float)) and 0.0 <= s < 1.0):
                 raise ValueError(f"{owner}.{name}={s!r} is outside the allowed range [0, 1)")
+        if self.infeasible not in INFEASIBLE_POLICIES:
+            raise ValueError(
+                f"{owner}.infeasible={self.infeasible!r} must be one of {INFEASIBLE_POLICIES}"
+            )
+        n = self.max_draws
+        if not (isinstance(n, int) and not isinstance(n, bool) and 1 <= n <= 1_000_000):
+            raise ValueError(f"{owner}.max_draws={n!r} is outside the allowed range [1, 1000000]")
 
     @property
     def enabled(self) -> bool:
-        """True if anything is randomised."""
-        return self != RandomizationConfig()
+        """True if anything is randomised (``infeasible`` and ``max_draws`` do not count)."""
+        return any(getattr(self, name) != getattr(_OFF, name) for name in _RANDOMISED_FIELDS)
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> RandomizationConfig:
@@ -135,6 +163,9 @@ class RandomizationConfig:
     ) -> tuple[PlantParams, float | None]:
         """One episode's plant parameters and sensor noise std (None: keep the env's).
 
+        With ``infeasible="redraw"`` an infeasible draw is replaced by the next draw from
+        ``rng``; see :meth:`sample_with_feasibility`.
+
         Args:
             rng: the env's ``np_random``.
             base: the nominal parameters the draws modify.
@@ -145,9 +176,44 @@ class RandomizationConfig:
         Raises:
             ValueError: a draw gives invalid plant parameters (e.g. a spring preload too weak
                 for the drawn supply pressure); the message names the field.
+            InfeasibleRandomizationError: ``"redraw"`` found no feasible plant in
+                ``max_draws`` draws.
         """
         if not self.enabled:
             return base, None
+        params, noise, _ = self.sample_with_feasibility(rng, base)
+        return params, noise
+
+    def sample_with_feasibility(
+        self, rng: np.random.Generator, base: PlantParams
+    ) -> tuple[PlantParams, float | None, Feasibility]:
+        """:meth:`sample` plus the :class:`~pneumo_env.feasibility.Feasibility` of the result.
+
+        A disabled config returns ``base`` untouched, without drawing, whatever its verdict.
+        Otherwise each draw takes the same numbers from ``rng`` in the same order; with
+        ``"redraw"`` the draws repeat until one is feasible.
+
+        Raises:
+            ValueError, InfeasibleRandomizationError: as :meth:`sample`.
+        """
+        if not self.enabled:
+            return base, None, assess(base)
+        for _ in range(self.max_draws):
+            params, noise = self._draw(rng, base)
+            verdict = assess(params)
+            if verdict.feasible or self.infeasible == "report":
+                return params, noise, verdict
+        raise InfeasibleRandomizationError(
+            f"{self!r} drew no feasible plant in max_draws={self.max_draws} draws (the last "
+            f"reaches [{verdict.position_low:.3f}, {verdict.position_high:.3f}] of the stroke, "
+            f"required {list(verdict.required_position_range)}); narrow the ranges, raise "
+            "max_draws or set infeasible='report'"
+        )
+
+    def _draw(
+        self, rng: np.random.Generator, base: PlantParams
+    ) -> tuple[PlantParams, float | None]:
+        """One draw, without the feasibility check; always the same numbers from ``rng``."""
         valves = []
         for valve, temp, diode in (
             (base.supply, self.supply_coil_temperature_c, self.supply_diode_probability),
@@ -194,8 +260,16 @@ class RandomizationConfig:
         return dataclasses.replace(valve, **changes) if changes else valve
 
 
-def episode_summary(params: PlantParams, sensor_noise_std: float) -> dict[str, Any]:
-    """The randomisable quantities of one episode, for ``info["episode_params"]``."""
+def episode_summary(
+    params: PlantParams, sensor_noise_std: float, feasibility: Feasibility | None = None
+) -> dict[str, Any]:
+    """The randomisable quantities of one episode, for ``info["episode_params"]``.
+
+    Besides the drawn parameters: ``feasible`` (bool) and ``reachable_position_low`` /
+    ``reachable_position_high`` [fraction of stroke] of :func:`~pneumo_env.feasibility.assess`
+    (computed here unless ``feasibility`` is given), so evaluation tables can flag episodes
+    on a plant that cannot be steered over the required range.
+    """
     out: dict[str, Any] = {}
     for name in ("supply", "exhaust"):
         v: ValveParams = getattr(params, name)
@@ -210,6 +284,10 @@ def episode_summary(params: PlantParams, sensor_noise_std: float) -> dict[str, A
     out["coulomb_friction_n"] = c.coulomb_friction_n
     out["viscous_friction_n_s_per_m"] = c.viscous_friction_n_s_per_m
     out["sensor_noise_std"] = sensor_noise_std
+    verdict = assess(params) if feasibility is None else feasibility
+    out["feasible"] = verdict.feasible
+    out["reachable_position_low"] = verdict.position_low
+    out["reachable_position_high"] = verdict.position_high
     return out
 
 
@@ -228,7 +306,11 @@ TRAINING = RandomizationConfig(
 """The randomisation of the ``...Randomized-v0`` IDs; ``configs/randomization_default.yaml``
 holds the same numbers (a test keeps them equal)."""
 
-NAMED = {"none": RandomizationConfig(), "training": TRAINING}
+_OFF = RandomizationConfig()
+_RANDOMISED_FIELDS = tuple(
+    f.name for f in dataclasses.fields(RandomizationConfig) if f.name not in _POLICY_FIELDS
+)
+NAMED = {"none": _OFF, "training": TRAINING}
 
 
 def make_randomization(spec: Any) -> RandomizationConfig:

@@ -2,13 +2,22 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
+import gymnasium as gym
 import numpy as np
 import pytest
 
+from pneumo_env.feasibility import assess
 from pneumo_env.params import PlantParams
-from pneumo_env.randomization import TRAINING, RandomizationConfig, make_randomization
+from pneumo_env.randomization import (
+    TRAINING,
+    InfeasibleRandomizationError,
+    RandomizationConfig,
+    episode_summary,
+    make_randomization,
+)
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -59,3 +68,118 @@ def test_draws_are_in_range_and_deterministic() -> None:
     pressures = [p.supply_pressure_pa for p, _ in draws]
     assert min(pressures) >= 7.0e5 and max(pressures) <= 8.5e5
     assert all(0.0 <= n <= 0.005 for _, n in draws)
+
+
+# ---------------------------------------------------------------- feasibility of the draws
+HARSH = dataclasses.replace(
+    TRAINING,
+    exhaust_coil_temperature_c=(90.0, 120.0),
+    spring_preload_spread=0.15,
+    coil_resistance_spread=0.15,
+)
+"""TRAINING with hot exhaust coils and wider spread: some draws are infeasible in both sets."""
+NEVER = RandomizationConfig(exhaust_coil_temperature_c=(600.0, 700.0), max_draws=5)
+"""R_c ≈ 3.6-4 R_0: no exhaust valve of either set opens inside the pressure range."""
+SEEDS = range(150)
+
+
+@pytest.mark.parametrize(
+    ("data", "field"),
+    [
+        ({"infeasible": "skip"}, "infeasible"),
+        ({"infeasible": None}, "infeasible"),
+        ({"max_draws": 0}, "max_draws"),
+        ({"max_draws": 2.5}, "max_draws"),
+        ({"max_draws": True}, "max_draws"),
+    ],
+)
+def test_bad_feasibility_policy_names_the_field(data: dict, field: str) -> None:
+    with pytest.raises(ValueError, match=field):
+        RandomizationConfig.from_dict(data)
+
+
+def test_policy_alone_randomises_nothing() -> None:
+    config = RandomizationConfig(infeasible="report", max_draws=3)
+    assert not config.enabled
+    base = PlantParams()
+    assert config.sample(np.random.default_rng(0), base) == (base, None)
+
+
+def test_redraw_never_keeps_an_infeasible_draw(plant_set: PlantParams) -> None:
+    report = dataclasses.replace(HARSH, infeasible="report")
+    verdicts = [
+        report.sample_with_feasibility(np.random.default_rng(s), plant_set)[2] for s in SEEDS
+    ]
+    assert any(not f.feasible for f in verdicts)  # the check is not vacuous
+    for s, first in zip(SEEDS, verdicts, strict=True):
+        rng = np.random.default_rng(s)
+        params, _, f = HARSH.sample_with_feasibility(rng, plant_set)
+        assert f.feasible and f == assess(params)
+        kept, _, g = report.sample_with_feasibility(np.random.default_rng(s), plant_set)
+        assert g == first and g == assess(kept)
+        # the redraw gives the report draw exactly when that one was feasible, and leaves the
+        # generator where the report draw left it (the episode's later draws are unchanged)
+        assert (params == kept) == first.feasible
+        if first.feasible:
+            again = np.random.default_rng(s)
+            report.sample(again, plant_set)
+            assert rng.random() == again.random()
+
+
+def test_redraw_gives_up_with_a_clear_error(plant_set: PlantParams) -> None:
+    with pytest.raises(InfeasibleRandomizationError, match=r"RandomizationConfig\(.*max_draws=5"):
+        NEVER.sample(np.random.default_rng(0), plant_set)
+    params, _, f = dataclasses.replace(NEVER, infeasible="report").sample_with_feasibility(
+        np.random.default_rng(0), plant_set
+    )
+    assert not f.feasible
+    assert not episode_summary(params, 0.0)["feasible"]
+
+
+def test_summary_carries_the_verdict(plant_set: PlantParams) -> None:
+    params, noise, f = HARSH.sample_with_feasibility(np.random.default_rng(1), plant_set)
+    summary = episode_summary(params, noise)
+    assert summary == episode_summary(params, noise, f)
+    assert summary["feasible"] is f.feasible
+    assert summary["reachable_position_low"] == f.position_low
+    assert summary["reachable_position_high"] == f.position_high
+
+
+def test_registered_env_never_hands_out_an_infeasible_plant(plant_set: PlantParams) -> None:
+    env = gym.make("PneumoActuatorRandomized-v0", params=plant_set)
+    for seed in SEEDS:
+        _, info = env.reset(seed=seed)
+        assert info["episode_params"]["feasible"] is True
+        assert assess(env.unwrapped.params).feasible
+
+
+@pytest.mark.parametrize("config", [TRAINING, HARSH], ids=["training", "harsh"])
+def test_env_report_marks_and_redraw_replaces(plant_set: PlantParams, config) -> None:
+    """``report`` marks exactly the infeasible first draws; ``redraw`` gives the same episode
+    for every other seed."""
+    redraw = gym.make("PneumoActuatorRandomized-v0", params=plant_set, randomization=config)
+    report = gym.make(
+        "PneumoActuatorRandomized-v0",
+        params=plant_set,
+        randomization=dataclasses.replace(config, infeasible="report"),
+    )
+    marked = 0
+    for seed in SEEDS:
+        obs_a, info_a = redraw.reset(seed=seed)
+        obs_b, info_b = report.reset(seed=seed)
+        kept = report.unwrapped.params
+        feasible = info_b["episode_params"]["feasible"]
+        assert feasible == assess(kept).feasible
+        assert info_b["episode_params"]["reachable_position_low"] == assess(kept).position_low
+        marked += not feasible
+        same = info_a["episode_params"] == info_b["episode_params"]
+        assert same == feasible
+        if feasible:  # same plant, start and reference: the same rewards
+            assert np.array_equal(obs_a, obs_b)
+            for u in (0.6, 0.6, -0.4):
+                action = np.array([u], np.float32)
+                obs_a, reward_a, *_ = redraw.step(action)
+                obs_b, reward_b, *_ = report.step(action)
+                assert np.array_equal(obs_a, obs_b) and reward_a == reward_b
+    if config is HARSH:
+        assert marked > 0
