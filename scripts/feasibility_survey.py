@@ -25,6 +25,7 @@ import numpy as np
 
 from pneumo_env.feasibility import REQUIRED_POSITION_RANGE, assess
 from pneumo_env.params import PlantParams
+from pneumo_env.plant import Plant
 from pneumo_env.randomization import TRAINING, make_randomization
 
 VALVE_FIELDS = {
@@ -102,6 +103,31 @@ def worst_corner(base: PlantParams, config, valve: str | None) -> PlantParams:
     return base.replace(**changes)
 
 
+def issue_example(base: PlantParams) -> PlantParams:
+    """The issue's plant: exhaust coil at 110 °C with R_c = 155 Ω, diode, +12 % preload."""
+    v = base.exhaust
+    t_k = 110.0 + 273.15
+    r_0 = 155.0 / (1.0 + v.resistance_temp_coeff_per_k * (t_k - v.reference_temperature_k))
+    hot = dataclasses.replace(
+        v,
+        coil_temperature_k=t_k,
+        coil_resistance_ohm=r_0,
+        off_phase="diode",
+        spring_preload_n=1.12 * v.spring_preload_n,
+    )
+    return base.replace(exhaust=hot)
+
+
+def p_control_end(params: PlantParams, start: float, gain: float, periods: int = 500) -> float:
+    """Position [fraction of stroke] after u = gain·(0 − x) (6.1)-(6.2) from rest at start."""
+    stroke = params.cylinder.stroke_m
+    plant = Plant(params, position_m=start * stroke)
+    for _ in range(periods):
+        u = min(max(-gain * plant.piston_position_m / stroke, -1.0), 1.0)
+        plant.step(max(u, 0.0), max(-u, 0.0))
+    return plant.piston_position_m / stroke
+
+
 CAUSES = (
     "exhaust.temperature",
     "exhaust.R_0",
@@ -145,6 +171,15 @@ def survey(base: PlantParams, config, draws: int) -> None:
     for hi in (0.9, 1.0):
         n = sum(f.position_low > req_lo or f.position_high < hi for _, f in rows)
         print(f"  with required range ({req_lo}, {hi}): {100 * n / draws:.3f} % infeasible")
+    print(f"  expected draws per reset with 'redraw': {draws / (draws - len(bad)):.3f}")
+    for valve in ("exhaust", "supply"):
+        for hot in (100.0, 110.0):
+            sel = [f for p, f in rows if getattr(p, valve).coil_temperature_k - 273.15 > hot]
+            share = sum(not f.feasible for f in sel) / max(len(sel), 1)
+            print(
+                f"  {valve} coil above {hot:g} °C: {len(sel)} draws, "
+                f"{100 * share:.1f} % of them infeasible"
+            )
     if not bad:
         return
     print("  single quantity reset to base that makes an infeasible draw feasible:")
@@ -190,6 +225,20 @@ def main() -> None:
             f"supply {d.supply_retracted:.3f} (x = 0) / {d.supply_extended:.3f} (full stroke), "
             f"exhaust {d.exhaust_retracted:.3f} / {d.exhaust_extended:.3f}"
         )
+        example = issue_example(base)
+        f = assess(example, simulate=True)
+        print(
+            f"  issue example: P_lo = {f.pressure_low_pa / 1e5:.3f} bar, "
+            f"[{f.position_low:.3f}, {f.position_high:.3f}], exhaust opening duty "
+            f"{f.opening_duties.exhaust_retracted:.3f} (x = 0) / "
+            f"{f.opening_duties.exhaust_extended:.3f} (full stroke)"
+        )
+        for gain in (3.0, 10.0):
+            ends = [p_control_end(example, x0, gain) for x0 in (0.3, 0.6, 0.9)]
+            print(
+                f"    reference 0, P control K = {gain:g} from rest at 0.3 / 0.6 / 0.9: ends at "
+                + " / ".join(f"{x:.3f}" for x in ends)
+            )
         for end in ("exhaust", "supply"):
             c = assess(worst_corner(base, config, end))
             print(
@@ -198,11 +247,13 @@ def main() -> None:
                 f"x_hi = {c.position_high:.3f}"
             )
         corner = worst_corner(base, config, None)
-        c = assess(corner)
+        c = assess(corner, simulate=True)
+        d = c.opening_duties
         print(
             f"  lowest supply pressure {corner.supply_pressure_pa / 1e5:.2f} bar, highest "
-            "friction, "
-            f"nominal coils: x_hi = {c.position_high:.4f} of stroke"
+            f"friction, nominal coils: x_hi = {c.position_high:.4f} of stroke; opening duties "
+            f"supply {d.supply_retracted:.3f} / {d.supply_extended:.3f}, "
+            f"exhaust {d.exhaust_retracted:.3f} / {d.exhaust_extended:.3f}"
         )
         survey(base, config, args.draws)
 
