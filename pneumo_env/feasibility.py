@@ -156,7 +156,7 @@ def assess(
     Raises:
         ValueError: ``required_position_range`` is not 0 <= low <= high <= 1.
     """
-    if required_position_range is not REQUIRED_POSITION_RANGE:
+    if required_position_range is not REQUIRED_POSITION_RANGE:  # the default needs no check
         required_position_range = check_required_range(required_position_range)
     p_atm = params.atmospheric_pressure_pa
     p_sup = params.supply_pressure_pa
