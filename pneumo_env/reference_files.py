@@ -91,25 +91,27 @@ def load_profile(path: str | Path, column: str = "reference") -> tuple[np.ndarra
     it, ir = header.index(TIME_COLUMN), header.index(column)
     if len(rows) < 2:
         raise ValueError(f"profile {path}: no data rows after the header")
-    t = np.empty(len(rows) - 1)
-    r = np.empty(len(rows) - 1)
-    for k, ((row, _), cells) in enumerate(zip(rows[1:], parsed[1:], strict=True)):
+    times: list[float] = []
+    values: list[float] = []
+    for (row, _), cells in zip(rows[1:], parsed[1:], strict=True):
         for index, name in ((it, TIME_COLUMN), (ir, column)):
             if index >= len(cells) or not cells[index].strip():
                 raise ValueError(f"profile {path}, row {row}, column {name!r}: missing value")
-        t[k] = _number(path, row, TIME_COLUMN, cells[it])
-        r[k] = _number(path, row, column, cells[ir])
-        if k > 0 and not t[k] > t[k - 1]:
+        t = _number(path, row, TIME_COLUMN, cells[it])
+        r = _number(path, row, column, cells[ir])
+        if times and not t > times[-1]:
             raise ValueError(
-                f"profile {path}, row {row}, column {TIME_COLUMN!r}: {t[k]!r} s does not "
-                f"increase on the previous row's {t[k - 1]!r} s (time must increase strictly)"
+                f"profile {path}, row {row}, column {TIME_COLUMN!r}: {t!r} s does not "
+                f"increase on the previous row's {times[-1]!r} s (time must increase strictly)"
             )
-        if not 0.0 <= r[k] <= 1.0:
+        if not 0.0 <= r <= 1.0:
             raise ValueError(
-                f"profile {path}, row {row}, column {column!r}: {r[k]!r} is outside [0, 1] "
+                f"profile {path}, row {row}, column {column!r}: {r!r} is outside [0, 1] "
                 "(fraction of stroke)"
             )
-    return t, r
+        times.append(t)
+        values.append(r)
+    return np.array(times), np.array(values)
 
 
 @dataclass(frozen=True, slots=True)

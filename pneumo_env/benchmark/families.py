@@ -23,6 +23,7 @@ train seed from the env's generator (or replays one fixed member, for evaluation
 
 from __future__ import annotations
 
+import operator
 import warnings
 import zlib
 from dataclasses import dataclass
@@ -76,7 +77,9 @@ class Family:
         """Periods in the default episode (samples of the reference = this + 1)."""
         return round(self.default_duration_s / dt)
 
-    def reference(self, seed: int, n_steps: int | None = None, dt: float = PWM_PERIOD_S):
+    def reference(
+        self, seed: int, n_steps: int | None = None, dt: float = PWM_PERIOD_S
+    ) -> np.ndarray:
         """Member ``seed``: ``n_steps`` samples at t = k·dt [fraction of stroke], in [0, 1].
 
         Args:
@@ -102,7 +105,8 @@ class Family:
         return self.train if split == "train" else self.test
 
     def split_of(self, seed: int) -> str | None:
-        """ "train", "test" or None (neither) for ``seed``."""
+        """The split of ``seed``: "train", "test" or None (neither)."""
+        seed = operator.index(seed)  # a numpy integer would make ``in range`` iterate
         return "train" if seed in self.train else "test" if seed in self.test else None
 
     def benchmark_seeds(self, n: int = BENCHMARK_TEST_SEEDS) -> list[int]:
@@ -154,19 +158,19 @@ def get_family(name: str) -> Family:
 
 
 def split_of(family: str, seed: int) -> str | None:
-    """ "train", "test" or None for member ``seed`` of ``family``."""
+    """The split of member ``seed`` of ``family``: "train", "test" or None."""
     return get_family(family).split_of(seed)
 
 
 def in_split(family: str, seed: int, split: str) -> bool:
     """Whether member ``seed`` of ``family`` belongs to ``split`` ("train" or "test")."""
-    return seed in get_family(family).seeds(split)
+    return operator.index(seed) in get_family(family).seeds(split)
 
 
 def training_seeds_among(family: str, seeds: Any) -> list[int]:
     """The seeds of ``seeds`` that are TRAIN seeds of ``family`` (to warn an evaluator)."""
     fam = get_family(family)
-    return [int(s) for s in seeds if s in fam.train]
+    return [s for s in map(operator.index, seeds) if s in fam.train]
 
 
 def warn_if_training_seeds(family: str, seeds: Any) -> list[int]:
@@ -205,8 +209,13 @@ class FamilyGenerator:
 
     def __post_init__(self) -> None:
         get_family(self.family)
-        if self.seed is not None and (not isinstance(self.seed, int) or self.seed < 0):
+        if self.seed is None:
+            return
+        if isinstance(self.seed, bool) or not isinstance(self.seed, (int, np.integer)):
             raise ValueError(f"FamilyGenerator.seed={self.seed!r} must be None or an int >= 0")
+        if self.seed < 0:
+            raise ValueError(f"FamilyGenerator.seed={self.seed!r} must be None or an int >= 0")
+        object.__setattr__(self, "seed", int(self.seed))
 
     def draw_seed(self, rng: np.random.Generator) -> int:
         """The member seed of the next episode (the fixed seed, or a train seed from ``rng``)."""

@@ -1,9 +1,19 @@
 """Tracking metrics: thesis (4.1), (4.2), RMS, openings and step-response figures.
 
 Positions and references are in fractions of the stroke, sampled once per PWM period.
+:func:`trajectory_metrics` computes every metric of one trajectory into a flat dict; each
+key's definition and normalisation is in docs/metrics.md.
+
+Note: (4.1) and (4.2) divide by the largest reference of the run (|max y|), so a run whose
+reference peaks at 0.8 of stroke reports errors 1.25× those of the same errors on a run that
+peaks at 1.0. They are kept as the thesis defines them; ``mean_abs_error_pct`` and
+``max_abs_error_pct`` are the same errors in % of stroke, comparable across references.
 """
 
 from __future__ import annotations
+
+import math
+from typing import Any
 
 import numpy as np
 
@@ -96,3 +106,143 @@ def step_response(
         "overshoot": overshoot,
         "steady_state_error": float(np.mean(np.abs(target - tail))),
     }
+
+
+# ------------------------------------------------------------------ all metrics of a run
+THESIS_WINDOWS_S = ((0.0, 40.0), (1260.0, 1360.0))
+"""The time windows of thesis Table 6.2 [s] (meaningful for the thesis cycle only)."""
+ZERO_BAND_MAX = 1e-3
+"""A reference at or below this is in the "zero" band [fraction of stroke]."""
+REFERENCE_BANDS = (
+    ("zero", -math.inf, ZERO_BAND_MAX),
+    ("below_0.1", ZERO_BAND_MAX, 0.1),
+    ("0.1-0.5", 0.1, 0.5),
+    ("0.5-0.9", 0.5, 0.9),
+    ("above_0.9", 0.9, math.inf),
+)
+"""(name, low, high) [fraction of stroke]: "zero" is r <= high, "below_0.1" is low < r < high,
+the others low <= r < high; every sample is in exactly one band."""
+END_STOP_TOLERANCE = 0.005
+"""The piston is "at an end stop" within this of 0 or of full stroke [fraction of stroke]
+(0.15 mm of the 30 mm stroke)."""
+END_STOP_MARGIN = 0.02
+"""... and "the reference is not there" when it is farther than this from that stop
+[fraction of stroke]."""
+
+
+def band_masks(reference: np.ndarray) -> dict[str, np.ndarray]:
+    """Boolean mask of each :data:`REFERENCE_BANDS` band; every sample is in exactly one."""
+    r = np.asarray(reference, dtype=np.float64)
+    (zero, _, zero_hi), (low, low_lo, low_hi), *rest = REFERENCE_BANDS
+    masks = {zero: r <= zero_hi, low: (r > low_lo) & (r < low_hi)}
+    for name, lo, hi in rest:
+        masks[name] = (r >= lo) & (r < hi)
+    return masks
+
+
+def duty_reversals(duty: np.ndarray, deadband: float = 0.0) -> int:
+    """Sign changes of the signed duty between supply (> 0) and exhaust (< 0).
+
+    Samples with |duty| <= ``deadband`` are skipped, so +, 0, − counts one reversal and
+    +, 0, + none.
+    """
+    d = np.asarray(duty, dtype=np.float64).ravel()
+    signs = np.sign(d[np.abs(d) > deadband])
+    return int(np.count_nonzero(signs[1:] != signs[:-1]))
+
+
+def _mean_or_nan(values: np.ndarray) -> float:
+    return float(np.mean(values)) if values.size else math.nan
+
+
+def trajectory_metrics(
+    time_s: np.ndarray,
+    reference: np.ndarray,
+    position: np.ndarray,
+    duty: np.ndarray,
+    openings: np.ndarray,
+    *,
+    windows: tuple[tuple[float, float], ...] = (),
+    duty_deadband: float = 0.0,
+) -> dict[str, Any]:
+    """Every tracking metric of one trajectory, as a flat dict (keys: docs/metrics.md).
+
+    Args:
+        time_s: sample times, uniformly spaced and increasing [s]; sample k closes PWM period k.
+        reference, position: reference and piston position [fraction of stroke].
+        duty: signed duty of each period (> 0 supply, < 0 exhaust) [-1, 1].
+        openings: valve openings counted in each period, shape (n,) (both valves) or (n, 2)
+            (supply, exhaust).
+        windows: (start, stop) time windows [s] for windowed (4.1), e.g.
+            :data:`THESIS_WINDOWS_S` on the thesis cycle; NaN for a window the run does not
+            reach to its end.
+        duty_deadband: |duty| at or below this is "off" when counting reversals.
+
+    Returns:
+        Floats (NaN where a metric is undefined: (4.1)/(4.2) of an all-zero reference, the
+        error of an empty band, a window outside the run) and integer counts.
+
+    Raises:
+        ValueError: arrays of different lengths, fewer than 2 samples, or times not increasing.
+    """
+    t = np.asarray(time_s, dtype=np.float64).ravel()
+    r, y = _pair(reference, position)
+    d = np.asarray(duty, dtype=np.float64).ravel()
+    ops = np.asarray(openings)
+    if not (t.size == r.size == d.size == ops.shape[0]) or ops.ndim not in (1, 2):
+        raise ValueError(
+            f"time {t.shape}, reference {r.shape}, duty {d.shape} and openings {ops.shape} "
+            "must have the same number of samples"
+        )
+    if t.size < 2 or not np.all(np.diff(t) > 0):
+        raise ValueError("time_s must hold at least 2 strictly increasing samples")
+    period = float(t[-1] - t[0]) / (t.size - 1)
+    duration = period * t.size
+    err = np.abs(r - y)
+    scale = float(np.max(np.abs(r)))
+    out: dict[str, Any] = {"samples": int(t.size), "duration_s": duration, "reference_max": scale}
+    out["mean_rel_error_pct"] = 100 * float(np.mean(err)) / scale if scale > 0 else math.nan
+    out["max_rel_error_pct"] = 100 * float(np.max(err)) / scale if scale > 0 else math.nan
+    out["mean_abs_error_pct"] = 100 * float(np.mean(err))
+    out["max_abs_error_pct"] = 100 * float(np.max(err))
+    out["rms_error_pct"] = 100 * float(np.sqrt(np.mean(err**2)))
+    for lo, hi in windows:
+        sl = window_slice(t, lo, hi)
+        reached = sl.stop > sl.start and t[-1] >= hi - period * (1 + 1e-9)
+        mre = 100 * float(np.mean(err[sl])) / scale if reached and scale > 0 else math.nan
+        out[f"mean_rel_error_{lo:g}-{hi:g}s_pct"] = mre
+        out[f"mean_abs_error_{lo:g}-{hi:g}s_pct"] = (
+            100 * float(np.mean(err[sl])) if reached else math.nan
+        )
+    for name, mask in band_masks(r).items():
+        out[f"band_{name}_time_fraction"] = float(np.mean(mask))
+        out[f"band_{name}_mean_abs_error_pct"] = 100 * _mean_or_nan(err[mask])
+    if ops.ndim == 2:
+        out["openings_supply"] = int(ops[:, 0].sum())
+        out["openings_exhaust"] = int(ops[:, 1].sum())
+    out["openings_total"] = int(ops.sum())
+    out["openings_per_min"] = out["openings_total"] / (duration / 60.0)
+    out["duty_reversals"] = duty_reversals(d, duty_deadband)
+    out["chatter_per_s"] = out["duty_reversals"] / duration
+    low = (y <= END_STOP_TOLERANCE) & (r > END_STOP_MARGIN)
+    high = (y >= 1.0 - END_STOP_TOLERANCE) & (r < 1.0 - END_STOP_MARGIN)
+    out["end_stop_low_time_fraction"] = float(np.mean(low))
+    out["end_stop_high_time_fraction"] = float(np.mean(high))
+    out["end_stop_time_fraction"] = float(np.mean(low | high))
+    return out
+
+
+def metrics_of(trajectory: Any, *, windows: tuple[tuple[float, float], ...] = ()) -> dict[str, Any]:
+    """:func:`trajectory_metrics` of an :class:`~pneumo_env.evaluation.runner.Trajectory`.
+
+    Sample 0 (the state after reset, before any action) is left out, as in the thesis tables.
+    """
+    tr = trajectory
+    return trajectory_metrics(
+        tr.time_s[1:],
+        tr.reference[1:],
+        tr.position[1:],
+        tr.action[1:],
+        np.column_stack([tr.supply_openings[1:], tr.exhaust_openings[1:]]),
+        windows=windows,
+    )

@@ -121,6 +121,9 @@ def test_training_seed_warning() -> None:
     with pytest.warns(UserWarning, match=r"evaluation seed\(s\) \[10000\] are TRAIN seeds"):
         assert B.warn_if_training_seeds("sine", [1000, 10000]) == [10000]
     assert B.training_seeds_among("chirp", range(9999, 10002)) == [10000, 10001]
+    # numpy integers are checked in O(1) too (``np.int64 in range`` would iterate 2e9 values)
+    assert B.training_seeds_among("chirp", np.array([5, 2_000_000_000])) == [2_000_000_000]
+    assert B.split_of("chirp", np.int64(2_147_483_647)) == "train"
 
 
 def test_bad_seeds_and_lengths_raise() -> None:

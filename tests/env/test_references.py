@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import gymnasium as gym
 import numpy as np
 import pytest
 
+import pneumo_env  # noqa: F401  (registers the IDs)
+from pneumo_env import benchmark as B
 from pneumo_env import references as R
 
 GENERATORS = [
@@ -64,7 +67,7 @@ def test_driving_case_has_the_thesis_features() -> None:
 def test_csv_profile(tmp_path) -> None:
     path = tmp_path / "ref.csv"
     path.write_text("time_s,reference\n0.0,0.0\n1.0,1.0\n")
-    ref = R.CsvProfile(str(path)).generate(np.random.default_rng(0), 100, 0.02)
+    ref = R.CsvProfile(str(path), hold_last=True).generate(np.random.default_rng(0), 100, 0.02)
     np.testing.assert_allclose(ref[:51], np.linspace(0, 1, 51))
     assert np.all(ref[51:] == 1.0)
     path.write_text("time_s,level\n0.0,0.0\n")
@@ -98,6 +101,44 @@ def test_make_reference_builds_a_mixture_from_nested_specs() -> None:
         R.make_reference({"type": "mixture"})
     with pytest.raises(ValueError, match="no field"):
         R.make_reference({"type": "mixture", "generators": ["sine"], "mode": 1})
+
+
+def test_make_reference_builds_benchmark_families() -> None:
+    gen = R.make_reference({"type": "family", "name": "chirp"})
+    assert isinstance(gen, B.FamilyGenerator) and gen.family == "chirp" and gen.seed is None
+    fixed = R.make_reference({"type": "family", "name": "sine", "seed": 1000})
+    np.testing.assert_array_equal(
+        fixed.generate(np.random.default_rng(0), 300, 0.02),
+        B.get_family("sine").reference(1000, 300, 0.02),
+    )
+    mix = R.make_reference({"type": "family_mixture", "names": ["sine", "chirp"]})
+    assert [g.family for g in mix.generators] == ["sine", "chirp"]
+    assert len(R.make_reference({"type": "family_mixture"}).generators) == 8
+    with pytest.raises(ValueError, match=r"'square' unknown; valid: \['driving_thesis'"):
+        R.make_reference({"type": "family", "name": "square"})
+    with pytest.raises(ValueError, match="needs a name"):
+        R.make_reference({"type": "family"})
+    with pytest.raises(ValueError, match=r"no field\(s\) \['split'\]"):
+        R.make_reference({"type": "family", "name": "sine", "split": "test"})
+    with pytest.raises(ValueError, match="family_mixture"):
+        R.make_reference("nonsense")
+
+
+def test_env_replays_a_fixed_family_member() -> None:
+    """Through the public env API: the observed reference is the member's, step by step."""
+    ref = B.get_family("step_ladder").reference(1002, 201, 0.02)
+    env = gym.make(
+        "PneumoActuator-v0",
+        reference={"type": "family", "name": "step_ladder", "seed": 1002},
+        episode_steps=200,
+    )
+    obs, _ = env.reset(seed=5)
+    seen = [obs[1]]
+    for _ in range(200):
+        obs, *_ = env.step(np.zeros(1, dtype=np.float32))
+        seen.append(obs[1])
+    env.close()
+    np.testing.assert_array_equal(np.array(seen), ref.astype(np.float32))
 
 
 def _after_choice(seed: int) -> np.random.Generator:
