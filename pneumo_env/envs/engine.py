@@ -120,7 +120,7 @@ class EpisodeEngine:
         if unknown:
             raise ValueError(f"unknown reset option(s) {sorted(unknown)}; valid: {RESET_OPTIONS}")
         self.rngs[i] = rng
-        params, noise = o.randomization.sample(rng, self.base_params)
+        params, noise, verdict = o.randomization.sample_with_feasibility(rng, self.base_params)
         self.params[i] = params
         self.ps[i] = self._nominal_p if params is self.base_params else params.to_array()
         self.noise_std[i] = o.sensor_noise_std if noise is None else float(noise)
@@ -147,7 +147,7 @@ class EpisodeEngine:
         self.resistance[i] = true_ratio * (
             1.0 + RESISTANCE_MEASUREMENT_STD * rng.standard_normal(2)
         )
-        self.episode_params[i] = episode_summary(params, self.noise_std[i])
+        self.episode_params[i] = episode_summary(params, self.noise_std[i], verdict)
         self.k[i] = 0
         z = rng.standard_normal() if self.noise_std[i] > 0.0 else 0.0
         self.measured[i] = K.measure(
