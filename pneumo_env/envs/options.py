@@ -68,7 +68,15 @@ def resolve_params(params: PlantParams | str | Path | dict | None) -> PlantParam
     if isinstance(params, str) and params in PLANT_VERSIONS:
         return plant_params(params)
     if isinstance(params, (str, Path)):
-        return PlantParams.from_yaml(params)
+        path = Path(params)
+        if not path.is_file():
+            if path.suffix.lower() in (".yaml", ".yml"):
+                raise FileNotFoundError(f"params={str(params)!r}: no such parameter file")
+            raise ValueError(
+                f"params={str(params)!r} is neither a plant version {list(PLANT_VERSIONS)} "
+                "nor a YAML parameter file"
+            )
+        return PlantParams.from_yaml(path)
     raise TypeError(
         f"params={params!r} must be a PlantParams, a plant version {list(PLANT_VERSIONS)}, "
         "a mapping or a YAML path"

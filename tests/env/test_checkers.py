@@ -4,16 +4,19 @@ from __future__ import annotations
 
 import subprocess
 import sys
+import warnings
 
 import gymnasium as gym
+import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
 from pneumo_env.envs import PneumoActuatorEnv
+from pneumo_env.registration import ENV_IDS
 
 
-def test_gymnasium_check_env(env_id: str, strict_warnings: None) -> None:
-    env = gym.make(env_id)
+def test_gymnasium_check_env_with_render(env_id: str, strict_warnings: None) -> None:
+    env = gym.make(env_id, render_mode="rgb_array")
     check_env(env.unwrapped)
     env.close()
 
@@ -30,11 +33,35 @@ def test_gymnasium_check_env_options(strict_warnings: None) -> None:
     check_env(env, skip_render_check=True)
 
 
-def test_sb3_check_env(env_id: str, strict_warnings: None) -> None:
+OPTION_SETS = [
+    {},
+    {"history": 3, "include_coil_resistance": True, "privileged": True},
+    {"sensor_noise_std": 0.01, "quantization_step": 0.001, "squared_error": True},
+    {"action_mode": "two_channel", "history": 2},
+]
+
+
+@pytest.mark.parametrize("options", OPTION_SETS, ids=lambda o: ",".join(o) or "defaults")
+@pytest.mark.parametrize("any_id", ENV_IDS)
+def test_both_checkers_on_every_id_and_option(any_id: str, options: dict) -> None:
+    """Gymnasium's and SB3's checkers with every warning an error, on every registered ID
+    (v0 and v1) and option set. The two-channel action space is ``Box(0, 1, (2,))`` on
+    purpose: its entries are the two valves' duties, physical fractions of the PWM period,
+    as in thesis (2.1). SB3's checker warns about any non-symmetric box; the recommended way
+    to train on it is ``gymnasium.wrappers.RescaleAction(env, -1, 1)``, which is what this
+    test checks (the unwrapped env passes Gymnasium's checker as it is)."""
     from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
-    env = gym.make(env_id)
-    sb3_check_env(env, warn=True)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)  # "-v0 is out of date"
+        env = gym.make(any_id, **options)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        check_env(env.unwrapped, skip_render_check=True)
+        if options.get("action_mode") == "two_channel":
+            ones = np.ones(2, np.float32)
+            env = gym.wrappers.RescaleAction(env, -ones, ones)
+        sb3_check_env(env, warn=True)
     env.close()
 
 
@@ -83,10 +110,6 @@ assert not bad, bad
 
 def test_import_does_not_pull_torch() -> None:
     subprocess.run([sys.executable, "-c", _NO_TORCH], check=True)
-
-
-def test_gymnasium_check_env_two_channel(strict_warnings: None) -> None:
-    check_env(PneumoActuatorEnv(action_mode="two_channel", history=1), skip_render_check=True)
 
 
 _HUMAN = """

@@ -151,3 +151,117 @@ def test_vector_render_rgb_array() -> None:
     assert len(frames) == 2 and frames[0].ndim == 3 and frames[0].dtype == np.uint8
     assert len(vec._render_logs[0]) == 6  # the reset and five steps
     vec.close()
+
+
+@pytest.mark.parametrize("kwargs", [{}, {"history": 2, "sensor_noise_std": 0.01}])
+def test_same_step_autoreset_equals_sync_vector(kwargs: dict) -> None:
+    """SAME_STEP: the ending step returns the next episode's first observation, with the
+    final observation and info in ``final_obs``/``final_info``, as ``SyncVectorEnv`` does."""
+    from gymnasium.vector import AutoresetMode
+
+    n, horizon = 3, 4
+    env_id = "PneumoActuatorRandomized-v1"
+    native = gym.make_vec(
+        env_id, num_envs=n, max_episode_steps=horizon, autoreset_mode="SameStep", **kwargs
+    )
+    sync = gym.make_vec(
+        env_id,
+        num_envs=n,
+        vectorization_mode="sync",
+        max_episode_steps=horizon,
+        vector_kwargs={"autoreset_mode": AutoresetMode.SAME_STEP},
+        **kwargs,
+    )
+    assert native.metadata["autoreset_mode"] == AutoresetMode.SAME_STEP
+    (o1, i1), (o2, i2) = native.reset(seed=5), sync.reset(seed=5)
+    np.testing.assert_array_equal(o1, o2)
+    rng = np.random.default_rng(6)
+    ended = 0
+    for _ in range(11):
+        a = rng.uniform(-1, 1, (n, 1)).astype(np.float32)
+        r1, r2 = native.step(a), sync.step(a)
+        for x, y in zip(r1[:4], r2[:4], strict=True):
+            np.testing.assert_array_equal(x, y)
+        info1, info2 = dict(r1[4]), dict(r2[4])
+        if "final_obs" in info2:
+            ended += 1
+            f1, f2 = info1.pop("final_obs"), info2.pop("final_obs")
+            np.testing.assert_array_equal(info1.pop("_final_obs"), info2.pop("_final_obs"))
+            for x, y in zip(f1, f2, strict=True):
+                assert (x is None and y is None) or np.array_equal(x, y)
+            _assert_same_info(info1.pop("final_info"), info2.pop("final_info"))
+            info1.pop("_final_info"), info2.pop("_final_info")
+        _assert_same_info(info1, info2)
+    assert ended >= 2  # the horizon was crossed at least twice
+
+
+@pytest.mark.parametrize(
+    ("mode", "shape"),
+    [
+        ("signed", (1, 4)),  # transposed
+        ("signed", (2, 2)),  # N/2 × 2
+        ("signed", (4,)),  # flat
+        ("signed", (4, 1, 1)),
+        ("two_channel", (2, 4)),  # transposed
+        ("two_channel", (8,)),
+        ("two_channel", (4, 1)),
+    ],
+)
+def test_wrongly_shaped_actions_are_rejected_like_sync_vector(mode: str, shape: tuple) -> None:
+    """Exactly the batched action space's shape (num_envs, action_dim) is accepted; today's
+    reshaping into the wrong sub-envs' duties is gone. ``SyncVectorEnv`` raises as well."""
+    native, sync = _sync_and_native("PneumoActuator-v1", 4, 10, action_mode=mode)
+    native.reset(seed=0)
+    sync.reset(seed=0)
+    bad = np.full(shape, 0.5, np.float32)
+    with pytest.raises(ValueError, match=r"does not match the action space \(4, "):
+        native.step(bad)
+    with pytest.raises((ValueError, AssertionError, IndexError)):
+        sync.step(bad)
+    good = np.full(native.action_space.shape, 0.5, np.float32)
+    np.testing.assert_array_equal(native.step(good)[0], sync.step(good)[0])
+
+
+@pytest.mark.parametrize("action", ["0.5", True, None, [["a"]] * 2])
+def test_non_numeric_actions_are_rejected(action: object) -> None:
+    vec = PneumoActuatorVectorEnv(2)
+    vec.reset(seed=0)
+    with pytest.raises(TypeError, match="must be an array of shape"):
+        vec.step(action)
+
+
+def test_step_before_reset_raises_reset_needed() -> None:
+    """As Gymnasium's vector envs (and the single env) do, instead of stepping zeros."""
+    vec = PneumoActuatorVectorEnv(2)
+    with pytest.raises(gym.error.ResetNeeded):
+        vec.step(np.zeros((2, 1), np.float32))
+    from pneumo_env.envs import PneumoActuatorEnv
+
+    with pytest.raises(gym.error.ResetNeeded):
+        PneumoActuatorEnv().step(np.zeros(1, np.float32))
+
+
+def test_nan_error_names_the_sub_env() -> None:
+    vec = PneumoActuatorVectorEnv(3)
+    vec.reset(seed=0)
+    with pytest.raises(ValueError, match="sub-env 2 contains NaN"):
+        vec.step(np.array([[0.1], [0.2], [np.nan]], np.float32))
+
+
+def test_make_vec_passes_autoreset_mode_and_rejects_vector_kwargs() -> None:
+    """Gymnasium itself refuses vector_kwargs/wrappers for any vector entry point; the
+    keyword argument and the sync mode are the documented ways."""
+    vec = gym.make_vec("PneumoActuator-v1", num_envs=2, autoreset_mode="SameStep")
+    assert vec.unwrapped.autoreset_mode.value == "SameStep"
+    with pytest.raises(gym.error.Error, match="vector_kwargs"):
+        gym.make_vec("PneumoActuator-v1", num_envs=2, vector_kwargs={"copy": True})
+    with pytest.raises(ValueError, match="autoreset_mode"):
+        PneumoActuatorVectorEnv(2, autoreset_mode="Sometimes")
+    wrapped = gym.make_vec(
+        "PneumoActuator-v1",
+        num_envs=2,
+        vectorization_mode="sync",
+        wrappers=[gym.wrappers.RecordEpisodeStatistics],
+    )
+    wrapped.reset(seed=0)
+    wrapped.step(np.zeros((2, 1), np.float32))
