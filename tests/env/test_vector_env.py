@@ -175,6 +175,7 @@ def test_same_step_autoreset_equals_sync_vector(kwargs: dict) -> None:
     assert native.metadata["autoreset_mode"] == AutoresetMode.SAME_STEP
     (o1, i1), (o2, i2) = native.reset(seed=5), sync.reset(seed=5)
     np.testing.assert_array_equal(o1, o2)
+    _assert_same_info(i1, i2)
     rng = np.random.default_rng(6)
     ended = 0
     for _ in range(11):
