@@ -291,45 +291,41 @@ def episode_summary(
     return out
 
 
-TRAINING = RandomizationConfig(
-    supply_coil_temperature_c=(-20.0, 120.0),
-    exhaust_coil_temperature_c=(-20.0, 120.0),
-    supply_diode_probability=0.5,
-    exhaust_diode_probability=0.5,
-    discharge_coefficient_spread=0.1,
-    spring_preload_spread=0.1,
-    coil_resistance_spread=0.1,
-    supply_pressure_pa=(7.0e5, 8.5e5),
-    friction_scale=(0.5, 1.5),
-    sensor_noise_std=(0.0, 0.005),
-)
-"""The randomisation of the ``...Randomized-v0`` IDs; ``configs/randomization_default.yaml``
-holds the same numbers (a test keeps them equal)."""
-
 _OFF = RandomizationConfig()
 _RANDOMISED_FIELDS = tuple(
     f.name for f in dataclasses.fields(RandomizationConfig) if f.name not in _POLICY_FIELDS
 )
-NAMED = {"none": _OFF, "training": TRAINING}
+
+
+def __getattr__(name: str) -> Any:
+    # TRAINING: the "default" plant set, read from its YAML file when first asked for.
+    if name == "TRAINING":
+        from pneumo_env.plant_sets import load_plant_set
+
+        return load_plant_set("default")
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def make_randomization(spec: Any) -> RandomizationConfig:
-    """A config from None (off), a config, a mapping, a name in :data:`NAMED` or a YAML path.
+    """A config from None (off), a config, a mapping, a plant-set name
+    (:data:`pneumo_env.plant_sets.PLANT_SETS`, read from its YAML file) or a YAML path.
 
     Raises:
         ValueError: unknown name, unknown field or invalid range.
     """
+    from pneumo_env.plant_sets import PLANT_SET_ALIASES, PLANT_SETS, load_plant_set
+
     if spec is None:
         return RandomizationConfig()
     if isinstance(spec, RandomizationConfig):
         return spec
     if isinstance(spec, dict):
         return RandomizationConfig.from_dict(spec)
-    if isinstance(spec, str) and spec in NAMED:
-        return NAMED[spec]
+    if isinstance(spec, str) and (spec in PLANT_SETS or spec in PLANT_SET_ALIASES):
+        return load_plant_set(spec)
     if isinstance(spec, (str, Path)) and str(spec).endswith((".yaml", ".yml")):
         return RandomizationConfig.from_yaml(spec)
     raise ValueError(
         f"randomization={spec!r} must be None, a RandomizationConfig, a mapping, a YAML path "
-        f"or one of {sorted(NAMED)}"
+        f"or a plant set {list(PLANT_SETS)}"
     )

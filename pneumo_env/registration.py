@@ -4,9 +4,9 @@
 ID                                      reference                  randomised    steps
 ======================================  =========================  ============  ===========
 ``PneumoActuator-v1``                   random steps 0.5-3 s       no            500 (10 s)
-``PneumoActuatorRandomized-v1``         random steps 0.5-3 s       ``TRAINING``  500 (10 s)
+``PneumoActuatorRandomized-v1``         random steps 0.5-3 s       ``default``   500 (10 s)
 ``PneumoDrivingCase-v1``                synthetic driving case     no            90,000 (1800 s)
-``PneumoDrivingCaseRandomized-v1``      synthetic driving case     ``TRAINING``  90,000 (1800 s)
+``PneumoDrivingCaseRandomized-v1``      synthetic driving case     ``default``   90,000 (1800 s)
 ======================================  =========================  ============  ===========
 
 Each ID also exists as ``-v0``: the same env on the v0 nominal plant (``params="v0"``), kept
@@ -34,7 +34,7 @@ _FAMILIES = {
     "PneumoActuator": (TRAINING_STEPS, {"reference": "random_steps"}),
     "PneumoActuatorRandomized": (
         TRAINING_STEPS,
-        {"reference": "random_steps", "randomization": "training"},
+        {"reference": "random_steps", "randomization": "default"},
     ),
     "PneumoDrivingCase": (
         DRIVING_CASE_STEPS,
@@ -42,7 +42,7 @@ _FAMILIES = {
     ),
     "PneumoDrivingCaseRandomized": (
         DRIVING_CASE_STEPS,
-        {"reference": "driving_case", "initial_position": (0.0, 0.0), "randomization": "training"},
+        {"reference": "driving_case", "initial_position": (0.0, 0.0), "randomization": "default"},
     ),
 }
 

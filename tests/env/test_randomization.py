@@ -29,8 +29,49 @@ def test_default_is_off() -> None:
     assert not RandomizationConfig().enabled
 
 
-def test_yaml_equals_training_config() -> None:
-    assert RandomizationConfig.from_yaml(ROOT / "configs/randomization_default.yaml") == TRAINING
+def test_training_is_the_default_plant_set_file() -> None:
+    path = ROOT / "pneumo_env/configs/plant_sets/default.yaml"
+    assert RandomizationConfig.from_yaml(path) == TRAINING == make_randomization("default")
+
+
+def test_editing_the_plant_set_file_changes_the_registered_env(tmp_path, monkeypatch) -> None:
+    """One source of truth: the registered ...Randomized IDs read plant set "default" from its
+    file when the env is made."""
+    import gymnasium as gym
+
+    from pneumo_env import plant_sets
+
+    edited = tmp_path / "default.yaml"
+    edited.write_text("randomization:\n  supply_pressure_pa: [6.9e5, 6.9e5]\n")
+    real = plant_sets.plant_set_file
+    monkeypatch.setattr(
+        plant_sets,
+        "plant_set_file",
+        lambda n: edited if plant_sets.canonical_plant_set(n) == "default" else real(n),
+    )
+    _, info = gym.make("PneumoActuatorRandomized-v1").reset(seed=0)
+    assert info["episode_params"]["supply_pressure_pa"] == 6.9e5
+    assert info["episode_params"]["supply_coil_temperature_c"] == pytest.approx(26.85)
+
+
+@pytest.mark.parametrize("name", ["nominal", "default", "hot_coils", "cold_coils", "diode",
+                                  "spread", "low_supply", "harsh"])  # fmt: skip
+def test_every_plant_set_loads_and_draws_feasible_plants(name: str) -> None:
+    from pneumo_env.plant_sets import PLANT_SETS, load_plant_set
+
+    assert name in PLANT_SETS
+    config = load_plant_set(name)
+    assert config.enabled == (name != "nominal")
+    for seed in range(20):
+        params, _, verdict = config.sample_with_feasibility(
+            np.random.default_rng(seed), PlantParams()
+        )
+        assert verdict.feasible
+
+
+def test_unknown_plant_set_lists_the_valid_ones() -> None:
+    with pytest.raises(ValueError, match="hot_coils"):
+        make_randomization("hot_coil")
 
 
 @pytest.mark.parametrize(

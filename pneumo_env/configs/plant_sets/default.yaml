@@ -1,5 +1,5 @@
-# Domain randomisation of the PneumoActuatorRandomized-v0 / PneumoDrivingCaseRandomized-v0 IDs
-# (same numbers as pneumo_env.randomization.TRAINING; tests/env keeps the two equal).
+# Plant set "default": the domain randomisation of the ...Randomized-v0/-v1 IDs and of training.
+# This file IS the definition (pneumo_env.plant_sets reads it; nothing restates it in code).
 # Ranges are (low, high), drawn uniformly once per episode; omit a key (or null) to keep nominal.
 randomization:
   supply_coil_temperature_c: [-20.0, 120.0]   # °C, coil temperature -> resistance (5.1)
