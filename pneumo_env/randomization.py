@@ -313,7 +313,12 @@ def make_randomization(spec: Any) -> RandomizationConfig:
     Raises:
         ValueError: unknown name, unknown field or invalid range.
     """
-    from pneumo_env.plant_sets import PLANT_SET_ALIASES, PLANT_SETS, load_plant_set
+    from pneumo_env.plant_sets import (
+        PLANT_SET_ALIASES,
+        PLANT_SETS,
+        canonical_plant_set,
+        load_plant_set,
+    )
 
     if spec is None:
         return RandomizationConfig()
@@ -325,6 +330,8 @@ def make_randomization(spec: Any) -> RandomizationConfig:
         return load_plant_set(spec)
     if isinstance(spec, (str, Path)) and str(spec).endswith((".yaml", ".yml")):
         return RandomizationConfig.from_yaml(spec)
+    if isinstance(spec, str):
+        canonical_plant_set(spec)  # raises: unknown plant set, listing the valid ones
     raise ValueError(
         f"randomization={spec!r} must be None, a RandomizationConfig, a mapping, a YAML path "
         f"or a plant set {list(PLANT_SETS)}"

@@ -45,6 +45,10 @@ class PneumoActuatorVectorEnv(VectorEnv):
     fresh every step (the ``episode_params`` ones change only when a sub-env resets and are
     read-only).
 
+    ``reset(options=...)``: the single env's options (``initial_position``, ``reference``),
+    for every sub-env or per sub-env (``num_envs`` references as rows of a 2-D array or a
+    list; ``num_envs`` start positions).
+
     Actions: exactly what :attr:`action_space` describes, shape ``(num_envs, action_dim)``;
     any other shape (a transposed array, ``(1, num_envs)``, a flat vector) raises
     ``ValueError``. ``step()`` before ``reset()`` raises ``gymnasium.error.ResetNeeded``.
@@ -136,17 +140,47 @@ class PneumoActuatorVectorEnv(VectorEnv):
         super().reset(seed=int(seed) if isinstance(seed, (int, np.integer)) else None)
         e = self._engine
         e.obs = np.empty_like(e.obs)
+        per_env = self._split_options(options)
         for i in range(n):
             if seeds[i] is not None or e.rngs[i] is None:
                 rng, _ = seeding.np_random(seeds[i])
             else:
                 rng = e.rngs[i]
-            e.reset_episode(i, rng, options)
+            e.reset_episode(i, rng, per_env[i])
             self._render_logs[i] = []
         self._prev_done[:] = False
         self._refresh_episode_arrays()
         self._log(self._all)
         return e.obs, self._info()
+
+    def _split_options(self, options: dict[str, Any] | None) -> list[dict[str, Any] | None]:
+        """Each sub-env's reset options. ``reference`` may be one sequence (every sub-env) or
+        ``num_envs`` of them (a 2-D array or a list, row ``i`` for sub-env ``i``);
+        ``initial_position`` a number or ``num_envs`` numbers."""
+        n = self.num_envs
+        if not options:
+            return [options] * n
+        out: list[dict[str, Any]] = [dict(options) for _ in range(n)]
+        ref = options.get("reference")
+        if ref is not None:
+            rows = ref if isinstance(ref, (list, tuple)) else np.asarray(ref, dtype=np.float64)
+            if isinstance(rows, np.ndarray) and rows.ndim == 1:
+                rows = [rows] * n
+            elif isinstance(rows, (list, tuple)) and not (len(rows) and np.ndim(rows[0]) == 1):
+                rows = [np.asarray(rows, dtype=np.float64)] * n
+            if len(rows) != n:
+                raise ValueError(f"reset option 'reference' has {len(rows)} rows for {n} sub-envs")
+            for i in range(n):
+                out[i]["reference"] = rows[i]
+        x0 = options.get("initial_position")
+        if x0 is not None and np.ndim(x0) == 1:
+            if len(x0) != n:
+                raise ValueError(
+                    f"reset option 'initial_position' has {len(x0)} values for {n} sub-envs"
+                )
+            for i in range(n):
+                out[i]["initial_position"] = float(x0[i])
+        return out
 
     # -------------------------------------------------------------------- step
     def step(

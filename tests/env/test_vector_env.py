@@ -266,3 +266,18 @@ def test_make_vec_passes_autoreset_mode_and_rejects_vector_kwargs() -> None:
     )
     wrapped.reset(seed=0)
     wrapped.step(np.zeros((2, 1), np.float32))
+
+
+def test_reset_options_per_sub_env() -> None:
+    vec = PneumoActuatorVectorEnv(3, max_episode_steps=5)
+    refs = [np.full(6, 0.2), np.full(9, 0.5), np.linspace(0, 1, 4)]
+    obs, _ = vec.reset(seed=0, options={"reference": refs, "initial_position": [0.1, 0.4, 0.9]})
+    np.testing.assert_allclose(obs[:, 1], [0.2, 0.5, 0.0])
+    np.testing.assert_allclose(obs[:, 0], [0.1, 0.4, 0.9])
+    for _ in range(3):
+        obs, *_ = vec.step(np.zeros((3, 1), np.float32))
+    np.testing.assert_allclose(obs[:, 1], [0.2, 0.5, 1.0])  # the third holds its last value
+    obs, _ = vec.reset(seed=0, options={"reference": np.full(7, 0.3), "initial_position": 0.3})
+    np.testing.assert_allclose(obs[:, 1], 0.3)
+    with pytest.raises(ValueError, match="2 rows for 3 sub-envs"):
+        vec.reset(options={"reference": refs[:2]})

@@ -1,0 +1,42 @@
+"""Policy names to policies: the application layer's resolver (with the CLI and the demo).
+
+The library below (physics, env, evaluation) never imports a controller or an agent; the
+evaluation takes a *policy factory*. This module is that factory: it imports ``baselines``
+and ``agents`` lazily, inside :func:`make_policy`.
+
+Names:
+
+* a classic controller of ``baselines`` (``pid``, ``fuzzy_i``, ``p_feedforward``,
+  ``gain_scheduled``, ``resistance_feedforward``, ``oracle``), with its tuned config;
+* ``agent:<run folder or model .zip>`` — a trained SB3 agent, evaluated through its exported
+  actor (:mod:`agents.export`: batch-size independent and fast; equal to SB3's deterministic
+  ``predict`` within 1e-5).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+
+def make_policy(spec: str) -> Any:
+    """The policy named ``spec`` (see the module docstring).
+
+    Raises:
+        ValueError: an unknown name (the message lists the valid ones).
+        FileNotFoundError: an agent whose files are missing.
+    """
+    if not isinstance(spec, str) or not spec:
+        raise ValueError(f"policy name {spec!r} must be a non-empty string")
+    if spec.startswith("agent:"):
+        from agents.export import with_exported_actor
+        from pneumo_env.evaluation.sb3_policy import SB3Policy
+
+        return with_exported_actor(SB3Policy(spec[len("agent:") :]))
+    from baselines import CONTROLLERS
+    from baselines import make_policy as make_controller
+
+    if spec not in CONTROLLERS:
+        raise ValueError(
+            f"unknown policy {spec!r}; valid: {sorted(CONTROLLERS)} or agent:<run folder>"
+        )
+    return make_controller(spec)

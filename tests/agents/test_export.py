@@ -1,0 +1,58 @@
+"""The exported MLP actor equals SB3's deterministic predict and is batch-size independent."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from agents.export import actor_from_sb3
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _observations(space, n: int, seed: int = 0) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    return rng.uniform(space.low, space.high, (n, *space.shape)).astype(np.float32)
+
+
+@pytest.mark.parametrize(("algo", "run"), [("PPO", "ppo_randomized"), ("SAC", "sac_randomized")])
+def test_exported_actor_equals_sb3_predict(algo: str, run: str) -> None:
+    import stable_baselines3 as sb3
+
+    model = getattr(sb3, algo).load(ROOT / "runs" / run / "model.zip", device="cpu")
+    actor = actor_from_sb3(model)
+    obs = _observations(model.observation_space, 4000)
+    expected, _ = model.predict(obs, deterministic=True)
+    got, _ = actor.predict(obs)
+    assert got.dtype == np.float32 and got.shape == expected.shape
+    np.testing.assert_allclose(got, expected, rtol=0, atol=1e-5)
+
+
+def test_batched_equals_row_by_row_bit_for_bit() -> None:
+    from stable_baselines3 import PPO
+
+    model = PPO.load(ROOT / "runs" / "ppo_randomized" / "model.zip", device="cpu")
+    actor = actor_from_sb3(model)
+    obs = _observations(model.observation_space, 257, seed=1)
+    batched, _ = actor.predict(obs)
+    single = np.stack([actor.predict(o)[0] for o in obs])
+    np.testing.assert_array_equal(batched, single)
+    np.testing.assert_array_equal(actor.predict(obs[:64])[0], batched[:64])
+
+
+def test_vecnormalize_statistics_are_applied() -> None:
+    from types import SimpleNamespace
+
+    from stable_baselines3 import PPO
+
+    model = PPO.load(ROOT / "runs" / "ppo_randomized" / "model.zip", device="cpu")
+    d = model.observation_space.shape[0]
+    rms = SimpleNamespace(mean=np.full(d, 0.1), var=np.full(d, 4.0))
+    vn = SimpleNamespace(norm_obs=True, obs_rms=rms, clip_obs=5.0, epsilon=1e-8)
+    actor = actor_from_sb3(model, vn)
+    obs = _observations(model.observation_space, 50, seed=2)
+    z = np.clip((obs - 0.1) / np.sqrt(4.0 + 1e-8), -5.0, 5.0).astype(np.float32)
+    np.testing.assert_allclose(actor.predict(obs)[0], model.predict(z, deterministic=True)[0],
+                               atol=1e-5)  # fmt: skip
