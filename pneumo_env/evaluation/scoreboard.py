@@ -281,8 +281,12 @@ def write_html(path: Path, title: str, sections: Sequence[tuple[str, str]], char
     for chart in charts:
         data = base64.b64encode(Path(chart).read_bytes()).decode("ascii")
         imgs.append(f'<img alt="{html.escape(chart.stem)}" src="data:image/png;base64,{data}">')
-    body = [f"<h1>{html.escape(title)}</h1>", f"<p>{html.escape(meta)}</p>", "<h2>Pareto charts</h2>",
-            "<div>" + "".join(imgs) + "</div>"]  # fmt: skip
+    body = [
+        f"<h1>{html.escape(title)}</h1>",
+        f"<p>{html.escape(meta)}</p>",
+        "<h2>Pareto charts</h2>",
+        "<div>" + "".join(imgs) + "</div>",
+    ]
     for heading, md in sections:
         body += [f"<h2>{html.escape(heading)}</h2>", _md_table_to_html(md)]
     text = (
