@@ -1,0 +1,65 @@
+"""A sweep of two trials gives the same runs locally and on a local 2-CPU Ray instance."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from agents.sweep import parse_grid, run_sweep, trial_configs
+
+
+def _base(out_dir) -> dict:
+    return {
+        "name": "tiny",
+        "algo": "ppo",
+        "env_id": "PneumoActuator-v1",
+        "env_kwargs": {"max_episode_steps": 40},
+        "n_envs": 1,
+        "total_timesteps": 128,
+        "seed": 0,
+        "eval_env_id": "PneumoActuator-v1",
+        "eval_env_kwargs": {"max_episode_steps": 40},
+        "eval_seeds": [10_000],
+        "eval_every": 128,
+        "checkpoint_every": 0,
+        "algo_kwargs": {"n_steps": 64, "batch_size": 32, "n_epochs": 1},
+        "out_dir": str(out_dir),
+        "progress_bar": False,
+    }
+
+
+def test_grid_and_trial_names() -> None:
+    grid = parse_grid(["opening_weight=0.01,0.05", "algo_kwargs.gamma=0.99"])
+    assert grid == {"env_kwargs.opening_weight": [0.01, 0.05], "algo_kwargs.gamma": [0.99]}
+    trials = trial_configs({"name": "x", "env_kwargs": {"history": 2}}, grid, [1, 2])
+    assert [t["name"] for t in trials] == [
+        "x__opening_weight=0.01_gamma=0.99_s1", "x__opening_weight=0.01_gamma=0.99_s2",
+        "x__opening_weight=0.05_gamma=0.99_s1", "x__opening_weight=0.05_gamma=0.99_s2",
+    ]  # fmt: skip
+    assert trials[2]["env_kwargs"] == {"history": 2, "opening_weight": 0.05}
+    with pytest.raises(ValueError, match="key=v1,v2"):
+        parse_grid(["opening_weight"])
+
+
+@pytest.mark.slow
+def test_ray_sweep_of_two_trials_equals_local(tmp_path) -> None:
+    ray = pytest.importorskip("ray", reason="the [scale] extra (Ray) is not installed")
+    from stable_baselines3 import PPO
+
+    grid = parse_grid(["opening_weight=0.01,0.05"])
+    local = run_sweep(trial_configs(_base(tmp_path / "local"), grid, [3]))
+    try:
+        remote = run_sweep(trial_configs(_base(tmp_path / "ray"), grid, [3]), ray=True)
+    finally:
+        ray.shutdown()
+    obs = np.random.default_rng(0).uniform(-0.2, 1.2, (64, 4)).astype(np.float32)
+    for a, b in zip(local, remote, strict=True):
+        assert a["name"] == b["name"] and a["return_mean"] == b["return_mean"]
+        ma = PPO.load(f"{a['run_dir']}/model.zip", device="cpu")
+        mb = PPO.load(f"{b['run_dir']}/model.zip", device="cpu")
+        np.testing.assert_array_equal(ma.predict(obs, deterministic=True)[0],
+                                      mb.predict(obs, deterministic=True)[0])  # fmt: skip
+        curve_a = json.loads((tmp_path / "local" / a["name"] / "final_eval.json").read_text())
+        assert curve_a["return_mean"] == a["return_mean"]
