@@ -38,7 +38,7 @@ class ResidualConfig:
     scale: float = 0.3
     """Largest correction [signed duty]: ``u = u_base + scale · a`` with ``|a| <= 1``."""
     base_config: dict[str, Any] | None = None
-    """Config of the base controller; None: its tuned ``configs/baselines/<base>.yaml``."""
+    """Config of the base controller; None: its tuned ``baselines/configs/<base>.yaml``."""
     error_gain: float = 0.0
     """If > 0, the agent also observes ``tanh(error_gain · (r − y_k))`` for the current and
     each history measurement ``y_k`` [-]: the error magnified to the scale of the inputs.

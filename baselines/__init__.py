@@ -12,13 +12,19 @@ name                       controller                                      thesi
 =========================  ==============================================  ==============
 
 ``make_policy(name, config)`` builds one from a config dataclass, a mapping, a YAML path or
-(None) the tuned file ``configs/baselines/<name>.yaml`` if it exists, else the defaults.
+(None) its tuned config. The tuned configs are package data, ``baselines/configs/<name>.yaml``,
+read with :mod:`importlib.resources`: a wheel and a checkout give the same controller. The
+registry says which controllers have a tuned file; if one that should is missing, that is
+an error, never a silent fall-back to the untuned defaults. ``oracle`` has no tuned file by
+design (see :data:`CONTROLLERS`).
 """
 
 from __future__ import annotations
 
+from importlib import resources
+from importlib.resources.abc import Traversable
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 from baselines.base import ClassicController, config_from_dict, load_yaml
 from baselines.fuzzy import FuzzyConfig, FuzzyIController
@@ -31,32 +37,76 @@ from baselines.resistance_feedforward import (
     ResistanceFeedforwardController,
 )
 
-CONTROLLERS: dict[str, tuple[type, type]] = {
-    "pid": (PIDController, PIDConfig),
-    "fuzzy_i": (FuzzyIController, FuzzyConfig),
-    "p_feedforward": (PFeedforwardController, PFeedforwardConfig),
-    "gain_scheduled": (GainScheduledController, GainScheduledConfig),
-    "resistance_feedforward": (ResistanceFeedforwardController, ResistanceFeedforwardConfig),
-    "oracle": (OracleController, OracleConfig),
+TUNED_DIR = "configs"
+"""Folder of the tuned configs inside the ``baselines`` package (package data)."""
+
+
+class Controller(NamedTuple):
+    """One registry entry: the policy class, its config dataclass and its tuned file."""
+
+    policy: type
+    config: type
+    tuned: str | None
+    """File name in ``baselines/configs/`` of its tuned config; None: it has none by design
+    (its defaults are the controller)."""
+
+
+CONTROLLERS: dict[str, Controller] = {
+    "pid": Controller(PIDController, PIDConfig, "pid.yaml"),
+    "fuzzy_i": Controller(FuzzyIController, FuzzyConfig, "fuzzy_i.yaml"),
+    "p_feedforward": Controller(PFeedforwardController, PFeedforwardConfig, "p_feedforward.yaml"),
+    "gain_scheduled": Controller(
+        GainScheduledController, GainScheduledConfig, "gain_scheduled.yaml"
+    ),
+    "resistance_feedforward": Controller(
+        ResistanceFeedforwardController,
+        ResistanceFeedforwardConfig,
+        "resistance_feedforward.yaml",
+    ),
+    # The oracle is not tuned: its lookahead on the true plant is defined by its defaults.
+    "oracle": Controller(OracleController, OracleConfig, None),
 }
-CONFIG_DIR = Path(__file__).resolve().parent.parent / "configs" / "baselines"
 
 
-def tuned_config_path(name: str) -> Path:
-    """``configs/baselines/<name>.yaml`` (may not exist)."""
-    return CONFIG_DIR / f"{name}.yaml"
+def tuned_dir() -> Traversable:
+    """``baselines/configs/``, the tuned configs (and the identification record
+    ``feedforward_nominal.yaml``), wherever the package is installed."""
+    return resources.files("baselines").joinpath(TUNED_DIR)
+
+
+def tuned_config_file(name: str) -> Traversable | None:
+    """The tuned config file of controller ``name``; None if it has none by design.
+
+    Raises:
+        ValueError: unknown controller.
+    """
+    if name not in CONTROLLERS:
+        raise ValueError(f"unknown controller {name!r}; valid: {sorted(CONTROLLERS)}")
+    tuned = CONTROLLERS[name].tuned
+    return None if tuned is None else tuned_dir().joinpath(tuned)
 
 
 def make_config(name: str, config: Any = None) -> Any:
-    """The config dataclass of controller ``name`` (see :func:`make_policy`)."""
-    if name not in CONTROLLERS:
-        raise ValueError(f"unknown controller {name!r}; valid: {sorted(CONTROLLERS)}")
-    _, config_cls = CONTROLLERS[name]
+    """The config dataclass of controller ``name`` (see :func:`make_policy`).
+
+    Raises:
+        ValueError: unknown controller, unknown field or out-of-range value.
+        FileNotFoundError: ``config`` is None and the controller's tuned file is missing.
+    """
+    file = tuned_config_file(name)  # raises on an unknown name
+    config_cls = CONTROLLERS[name].config
     if isinstance(config, config_cls):
         return config
     if config is None:
-        path = tuned_config_path(name)
-        config = load_yaml(path) if path.exists() else {}
+        if file is None:
+            config = {}
+        elif not file.is_file():
+            raise FileNotFoundError(
+                f"tuned config of {name!r} not found: {file} (package data of baselines; "
+                "the installation is incomplete)"
+            )
+        else:
+            config = load_yaml(file)
     elif isinstance(config, (str, Path)):
         config = load_yaml(config)
     if not isinstance(config, dict):
@@ -70,12 +120,13 @@ def make_config(name: str, config: Any = None) -> Any:
 def make_policy(name: str, config: Any = None) -> ClassicController:
     """A controller by name; ``config`` as in :func:`make_config`."""
     resolved = make_config(name, config)  # raises on an unknown name
-    return CONTROLLERS[name][0](resolved)
+    return CONTROLLERS[name].policy(resolved)
 
 
 __all__ = [
     "CONTROLLERS",
     "ClassicController",
+    "Controller",
     "FuzzyConfig",
     "FuzzyIController",
     "GainScheduledConfig",
@@ -90,4 +141,6 @@ __all__ = [
     "ResistanceFeedforwardController",
     "make_config",
     "make_policy",
+    "tuned_config_file",
+    "tuned_dir",
 ]

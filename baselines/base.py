@@ -19,6 +19,7 @@ The output is the signed duty ``u`` of (6.1)-(6.2): ``u > 0`` drives the supply 
 from __future__ import annotations
 
 import dataclasses
+from importlib.resources.abc import Traversable
 from pathlib import Path
 from typing import Any, ClassVar
 
@@ -67,11 +68,12 @@ def config_from_dict(cls: type, data: dict[str, Any]) -> Any:
     return cls(**kwargs)
 
 
-def load_yaml(path: str | Path) -> dict[str, Any]:
+def load_yaml(path: str | Path | Traversable) -> dict[str, Any]:
+    """A YAML mapping from a file path or a package resource (``importlib.resources``)."""
     import yaml
 
-    with open(path) as fh:
-        data = yaml.safe_load(fh) or {}
+    text = Path(path).read_text() if isinstance(path, (str, Path)) else path.read_text()
+    data = yaml.safe_load(text) or {}
     if not isinstance(data, dict):
         raise ValueError(f"{path}: expected a mapping, got {type(data).__name__}")
     return data

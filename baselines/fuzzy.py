@@ -4,7 +4,7 @@ aggregation (6.13), centre of gravity (6.14), plus the I-part of the PID (6.4.7)
 Membership functions (inputs: error e and measured position y in fractions of stroke;
 output u in % duty, signed as (6.1)-(6.2)). Figures 6.8-6.9 are not reproduced in the
 text, so the breakpoints below are ours, chosen in the ranges of (6.6)-(6.7) and tuned
-on the nominal plant (``configs/baselines/fuzzy_i.yaml``):
+on the nominal plant (``baselines/configs/fuzzy_i.yaml``):
 
 * ``ePB``: 0 below ``e_big[0]``, linear to 1 at ``e_big[1]`` and above; (6.6) is (0.02, 0.06).
 * ``ePM``: triangle ``e_medium`` (left foot, peak, right foot).

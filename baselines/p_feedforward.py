@@ -24,7 +24,7 @@ from baselines.identification import evaluate_curve
 
 NOMINAL_SUPPLY_FEEDFORWARD = (0.1940, 0.0802, -0.0035)
 """f_sup(y) = c0 + c1·y + c2·y², identified on the nominal plant
-(``configs/baselines/feedforward_nominal.yaml``)."""
+(``baselines/configs/feedforward_nominal.yaml``)."""
 NOMINAL_EXHAUST_FEEDFORWARD = (0.2857, -0.0552, -0.0028)
 """f_exh(y), same procedure."""
 

@@ -3,7 +3,7 @@
 Usage::
 
     python scripts/identify_feedforward.py [--params plant.yaml] [--degree 2] \
-        [--out configs/baselines/feedforward_nominal.yaml]
+        [--out baselines/configs/feedforward_nominal.yaml]
 
 The output holds the measured (position, smallest moving duty) pairs per valve, the fitted
 polynomial coefficients (``supply_feedforward`` / ``exhaust_feedforward``, loadable into
@@ -26,7 +26,7 @@ from baselines.identification import (
 )
 from pneumo_env.params import PlantParams
 
-DEFAULT_OUT = Path(__file__).resolve().parent.parent / "configs/baselines/feedforward_nominal.yaml"
+DEFAULT_OUT = Path(__file__).resolve().parent.parent / "baselines/configs/feedforward_nominal.yaml"
 
 
 def main(argv: list[str] | None = None) -> int:

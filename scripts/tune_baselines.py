@@ -10,7 +10,7 @@ Usage::
 
     python scripts/tune_baselines.py pid --samples 80 --seed 0
 
-writes ``configs/baselines/<controller>.yaml`` with the best config and a ``tuning:``
+writes ``baselines/configs/<controller>.yaml`` with the best config and a ``tuning:``
 record (seed, samples, objective, score, reference).
 """
 
@@ -30,7 +30,8 @@ from pneumo_env.evaluation.metrics import mean_relative_error
 from pneumo_env.evaluation.runner import run_episode
 from pneumo_env.references import synthesize_driving_case
 
-CONFIG_DIR = Path(__file__).resolve().parent.parent / "configs" / "baselines"
+CONFIG_DIR = Path(__file__).resolve().parent.parent / "baselines" / "configs"
+"""The tuned configs: package data of ``baselines``, read by :func:`baselines.make_config`."""
 
 
 def _integral(rng: np.random.Generator) -> dict[str, float]:

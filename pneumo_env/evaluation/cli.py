@@ -39,7 +39,7 @@ def build_parser() -> argparse.ArgumentParser:
         action="append",
         default=[],
         metavar="NAME=YAML",
-        help="config file for a controller (default configs/baselines/<name>.yaml)",
+        help="config file for a controller (default baselines/configs/<name>.yaml)",
     )
     p.add_argument(
         "--scenarios",

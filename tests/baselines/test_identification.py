@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import yaml
 
+from baselines import tuned_dir
 from baselines.identification import (
     IdentificationSettings,
     evaluate_curve,
@@ -14,7 +13,7 @@ from baselines.identification import (
     identify_feedforward,
 )
 
-SHIPPED = Path(__file__).resolve().parents[2] / "configs/baselines/feedforward_nominal.yaml"
+SHIPPED = tuned_dir() / "feedforward_nominal.yaml"
 
 
 def test_supply_rises_and_exhaust_falls_with_position() -> None:

@@ -1,4 +1,4 @@
-# Tuned gain_scheduled on the nominal plant: python scripts/tune_baselines.py gain_scheduled --samples 0 --refine 0 --seed 1 --start configs/baselines/p_feedforward.yaml (slopes 0; itself refined by --refine 40 --seed 1: no gain) --slope-grid -1.0 -0.5 0.0 0.5 1.0
+# Tuned gain_scheduled on the nominal plant: python scripts/tune_baselines.py gain_scheduled --samples 0 --refine 0 --seed 1 --start baselines/configs/p_feedforward.yaml (slopes 0; itself refined by --refine 40 --seed 1: no gain) --slope-grid -1.0 -0.5 0.0 0.5 1.0
 supply_feedforward:
 - 0.194
 - 0.0802
@@ -24,7 +24,7 @@ tuning:
   - 0.0
   - 0.5
   - 1.0
-  start: "configs/baselines/p_feedforward.yaml (slopes 0; a --refine 40 --seed 1 pass found no gain)"
+  start: "baselines/configs/p_feedforward.yaml (slopes 0; a --refine 40 --seed 1 pass found no gain)"
   opening_weight: 0.05
   reference: synthesize_driving_case(seed=1), first 600 s
   objective: 0.19564
