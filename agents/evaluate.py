@@ -6,6 +6,9 @@ Usage::
     python -m agents.evaluate --seeds 0 1 --duration 300 --out results/agents_quick
     python -m agents.evaluate --curves-only --agents runs/a runs/b --out docs/figures
 
+An agent is a shipped agent's name (``ppo_randomized``) or a path to a run folder
+(``runs/a``, ``./a``); see :mod:`agents.catalog`.
+
 Scores every policy with the evaluation harness of :mod:`pneumo_env.evaluation` (the same
 code scores the classic controllers and the agents) on the nominal and on the randomised
 driving case, over the given seeds, and writes ``comparison.md`` / ``comparison.csv``
@@ -23,27 +26,22 @@ from typing import Any
 import numpy as np
 import yaml
 
-DEFAULT_AGENTS = tuple(str(d) for d in sorted(Path("runs").glob("*")) if (d / "model.zip").exists())
-"""Every shipped run folder with a ``model.zip``."""
 DEFAULT_BASELINES = ("pid", "fuzzy_i", "p_feedforward")
 
 
-def load_policies(agent_dirs: list[str], baseline_names: list[str]) -> list[Any]:
+def load_policies(agents: list[str], baseline_names: list[str]) -> list[Any]:
+    """The baselines and the agents (shipped names or run folders; one that cannot be
+    loaded raises, naming it)."""
+    from agents.policy import SB3Policy
     from baselines import make_policy
-    from pneumo_env.evaluation.sb3_policy import SB3Policy
 
     policies: list[Any] = [make_policy(n, None) for n in baseline_names]
-    for d in agent_dirs:
-        if Path(d).suffix == ".zip" or (Path(d) / "model.zip").exists():
-            policies.append(SB3Policy(d))  # a missing .zip raises FileNotFoundError
-        else:
-            print(f"skipping {d}: no model.zip")
-    return policies
+    return policies + [SB3Policy(a) for a in agents]
 
 
 def scenario_key(cfg: dict[str, Any]) -> str:
     """The held-out evaluation a run's curve is on (its env ID and non-observation options)."""
-    from pneumo_env.evaluation.sb3_policy import POLICY_ENV_KWARGS
+    from agents.policy import POLICY_ENV_KWARGS
 
     kw = {k: v for k, v in (cfg.get("eval_env_kwargs") or {}).items()}
     for k in POLICY_ENV_KWARGS:
@@ -51,9 +49,14 @@ def scenario_key(cfg: dict[str, Any]) -> str:
     return yaml.safe_dump({"id": cfg["eval_env_id"], "seeds": cfg["eval_seeds"], **kw})
 
 
-def read_curve(run_dir: str | Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """A run's ``learning_curve.csv``: environment steps, held-out return mean and std."""
-    rows = list(csv.DictReader((Path(run_dir) / "learning_curve.csv").open()))
+def read_curve(run_dir: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A run's ``learning_curve.csv``: environment steps, held-out return mean and std.
+
+    ``run_dir``: a run folder, or a shipped agent's name or folder."""
+    from agents import catalog
+
+    folder = catalog.folder(run_dir) if isinstance(run_dir, str) else run_dir
+    rows = list(csv.DictReader(folder.joinpath("learning_curve.csv").read_text().splitlines()))
     steps = np.array([float(r["timesteps"]) for r in rows])
     mean = np.array([float(r["return_mean"]) for r in rows])
     std = np.array([float(r["return_std"]) for r in rows])
@@ -81,11 +84,16 @@ def learning_curves(agent_dirs: list[str], baseline_names: list[str], path: Path
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    groups: dict[str, list[tuple[int, str, dict[str, Any]]]] = {}
-    for i, d in enumerate(agent_dirs):
-        if Path(d).suffix == ".zip" or not (Path(d) / "learning_curve.csv").exists():
+    from agents import catalog
+
+    groups: dict[str, list[tuple[int, Any, dict[str, Any]]]] = {}
+    for i, spec in enumerate(agent_dirs):
+        if str(spec).endswith(".zip"):
             continue
-        cfg = yaml.safe_load((Path(d) / "config.yaml").read_text())
+        d = catalog.folder(spec)
+        if not d.joinpath("learning_curve.csv").is_file():
+            continue
+        cfg = yaml.safe_load(d.joinpath("config.yaml").read_text())
         groups.setdefault(scenario_key(cfg), []).append((i, d, cfg))
     if not groups:
         return
@@ -217,8 +225,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument(
         "--agents",
         nargs="*",
-        default=list(DEFAULT_AGENTS),
-        help="run folders (their model.zip) or .zip models inside run folders",
+        default=None,
+        help="shipped agents' names or run folders (their model.zip) or .zip models inside "
+        "run folders (default: every shipped agent)",
     )
     ap.add_argument("--baselines", nargs="*", default=list(DEFAULT_BASELINES))
     ap.add_argument("--seeds", nargs="*", type=int, default=[0, 1, 2, 3, 4])
@@ -237,6 +246,10 @@ def main(argv: list[str] | None = None) -> int:
         help="only draw learning_curves.png of the --agents (with the baselines' levels) in --out",
     )
     args = ap.parse_args(argv)
+    if args.agents is None:
+        from agents.catalog import shipped_names
+
+        args.agents = shipped_names()
     if args.curves_only:
         args.out.mkdir(parents=True, exist_ok=True)
         learning_curves(args.agents, args.baselines, args.out / "learning_curves.png")

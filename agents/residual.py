@@ -38,7 +38,9 @@ class ResidualConfig:
     scale: float = 0.3
     """Largest correction [signed duty]: ``u = u_base + scale · a`` with ``|a| <= 1``."""
     base_config: dict[str, Any] | None = None
-    """Config of the base controller; None: its tuned ``baselines/configs/<base>.yaml``."""
+    """Config of the base controller (every field, as written by :meth:`frozen`); None: its
+    tuned ``baselines/configs/<base>.yaml`` as of now. Training writes the frozen form into
+    the run's ``config.yaml``, so a later retune does not change a trained agent."""
     error_gain: float = 0.0
     """If > 0, the agent also observes ``tanh(error_gain · (r − y_k))`` for the current and
     each history measurement ``y_k`` [-]: the error magnified to the scale of the inputs.
@@ -72,6 +74,22 @@ class ResidualConfig:
         from baselines import make_policy
 
         return make_policy(self.base, self.base_config)
+
+    def frozen(self) -> dict[str, Any]:
+        """This config as a plain mapping with ``base_config`` resolved to every field of
+        the base controller's config (YAML-safe: tuples become lists)."""
+        from baselines import make_config
+
+        base = dataclasses.asdict(make_config(self.base, self.base_config))
+        return {**_plain(dataclasses.asdict(self)), "base_config": _plain(base)}
+
+
+def _plain(value: Any) -> Any:
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    return value
 
 
 def augment(

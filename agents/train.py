@@ -9,7 +9,8 @@ Everything a run needs is in its config (``TrainConfig`` below, one docstring pe
 ``--set key=value`` overrides any top-level field (values parsed as YAML). Outputs go under
 ``runs/<name>/``: ``model.zip`` (final), ``best_model.zip`` (best held-out evaluation),
 ``vecnormalize.pkl`` (if observations are normalised), ``config.yaml`` (the resolved config,
-with package versions), ``learning_curve.csv`` and ``.png`` (held-out evaluations),
+with a residual agent's full base-controller config and the package versions),
+``learning_curve.csv`` and ``.png`` (held-out evaluations),
 ``checkpoints/`` and ``tb/`` (TensorBoard).
 """
 
@@ -191,6 +192,10 @@ def train(cfg: TrainConfig) -> Path:
 
     import pneumo_env  # noqa: F401
 
+    if cfg.residual is not None:  # train on, and record, every field of the base's config
+        from agents.residual import ResidualConfig
+
+        cfg = dataclasses.replace(cfg, residual=ResidualConfig.from_dict(cfg.residual).frozen())
     run_dir = Path(cfg.out_dir) / cfg.name
     (run_dir / "checkpoints").mkdir(parents=True, exist_ok=True)
     torch.manual_seed(cfg.seed)

@@ -145,13 +145,15 @@ COMPARISON_POLICIES = (
 
 
 DEMO_AGENTS = ("ppo_randomized", "sac_randomized", "ppo_residual_fuzzy_mix_accurate")
-"""The shipped agents the demo compares: PPO and SAC from scratch and the best residual agent
-(README "RL agents"). Every run under ``runs/`` is scored by ``python -m agents.evaluate``."""
+"""The shipped agents the demo compares (``agents/shipped/<name>/``, package data): PPO and
+SAC from scratch and the best residual agent (README "RL agents"). A missing one is an error.
+``python scripts/ship_agents.py`` rebuilds them from ``runs/``."""
 
 
-def shipped_agents(root: Path = Path("runs"), names: tuple[str, ...] = DEMO_AGENTS) -> list[str]:
-    """``agent:<dir>`` for each of ``names`` shipped under ``root`` (with a ``model.zip``)."""
-    return [f"agent:{root / n}" for n in names if (root / n / "model.zip").exists()]
+def shipped_agents(names: tuple[str, ...] | None = None) -> list[str]:
+    """``agent:<name>`` for each of ``names`` (default :data:`DEMO_AGENTS`): resolved (or
+    refused, naming the agent) by ``pneumo-env evaluate``, never skipped."""
+    return [f"agent:{n}" for n in (DEMO_AGENTS if names is None else names)]
 
 
 def run_comparison(out: Path, quick: bool = False) -> Path:

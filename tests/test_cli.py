@@ -7,7 +7,7 @@ from pneumo_env.cli import main
 
 @pytest.mark.slow
 def test_demo_quick_writes_plot_properties_and_comparison(tmp_path, monkeypatch):
-    monkeypatch.chdir(tmp_path)  # no runs/ here: classic controllers only
+    monkeypatch.chdir(tmp_path)  # no runs/ here: the shipped agents are package data
     assert main(["demo", "--quick", "--out", str(tmp_path / "demo")]) == 0
     demo = tmp_path / "demo"
     assert (demo / "fig5_6_fill_then_vent.png").stat().st_size > 10_000
@@ -16,19 +16,25 @@ def test_demo_quick_writes_plot_properties_and_comparison(tmp_path, monkeypatch)
     table = (demo / "comparison" / "table.md").read_text()
     for name in ("pid", "fuzzy_i", "p_feedforward"):
         assert f"| {name} |" in table
+    for row in (
+        "| PPO (ppo_randomized) |",
+        "| SAC (sac_randomized) |",
+        "| PPO (ppo_residual_fuzzy_mix_accurate) on fuzzy_i |",
+    ):
+        assert row in table
 
 
-def test_every_demo_agent_is_shipped_with_its_model_and_config():
-    """The demo skips a missing run silently only outside the repo; here all must exist."""
-    from pathlib import Path
+def test_the_demo_names_its_agents_and_a_missing_one_is_an_error(tmp_path, monkeypatch):
+    """No silent drop: every demo agent is shipped, and an unshipped one stops the demo."""
+    pytest.importorskip("stable_baselines3")
+    from agents.catalog import shipped_names
+    from pneumo_env import demo
 
-    from pneumo_env.demo import DEMO_AGENTS, shipped_agents
-
-    root = Path(__file__).resolve().parents[1] / "runs"
-    assert shipped_agents(root) == [f"agent:{root / n}" for n in DEMO_AGENTS]
-    for n in DEMO_AGENTS:
-        assert (root / n / "config.yaml").exists()
-    assert shipped_agents(root, ("no_such_run",)) == []
+    assert demo.shipped_agents() == [f"agent:{n}" for n in demo.DEMO_AGENTS]
+    assert set(demo.DEMO_AGENTS) <= set(shipped_names())
+    monkeypatch.setattr(demo, "DEMO_AGENTS", (*demo.DEMO_AGENTS, "no_such_agent"))
+    with pytest.raises(SystemExit, match="agent:no_such_agent: no shipped agent named"):
+        demo.run_comparison(tmp_path / "cmp", quick=True)
 
 
 def test_evaluate_is_forwarded_with_its_own_parser(capsys):
@@ -45,19 +51,16 @@ def test_unknown_command_is_an_error():
 
 
 @pytest.mark.slow
-def test_evaluate_scores_a_shipped_agent_next_to_a_controller(tmp_path):
-    """The trained agents in runs/ go through the same harness as the controllers."""
-    from pathlib import Path
-
-    run = Path(__file__).resolve().parents[1] / "runs" / "sac_randomized"
-    if not (run / "model.zip").exists():
-        pytest.skip("no shipped SAC agent")
+def test_evaluate_scores_a_shipped_agent_next_to_a_controller(tmp_path, monkeypatch):
+    """The shipped agents go through the same harness as the controllers, by name."""
+    pytest.importorskip("stable_baselines3")
+    monkeypatch.chdir(tmp_path)
     out = tmp_path / "ev"
     argv = [
         "evaluate",
         "--policies",
         "pid",
-        f"agent:{run}",
+        "agent:sac_randomized",
         "--scenarios",
         "driving",
         "steps",

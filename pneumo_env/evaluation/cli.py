@@ -31,15 +31,15 @@ def build_parser() -> argparse.ArgumentParser:
         "--policies",
         nargs="+",
         default=list(DEFAULT_POLICIES),
-        help=f"controller names (baselines.CONTROLLERS) or agent:RUN_DIR for a trained "
-        f"agent; default {DEFAULT_POLICIES}",
+        help=f"controller names (baselines.CONTROLLERS), agent:NAME for a shipped trained "
+        f"agent (agents/shipped/NAME) or agent:PATH for a run folder; default {DEFAULT_POLICIES}",
     )
     p.add_argument(
         "--config",
         action="append",
         default=[],
         metavar="NAME=YAML",
-        help="config file for a controller (default baselines/configs/<name>.yaml)",
+        help="config file for a controller (default: its tuned baselines/configs/<name>.yaml)",
     )
     p.add_argument(
         "--scenarios",
@@ -70,7 +70,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _policies(names: list[str], overrides: list[str]) -> list[Any]:
-    """Controllers by name; ``agent:RUN_DIR`` loads a trained SB3 agent from a run folder."""
+    """Controllers by name; ``agent:NAME`` loads a shipped trained agent, ``agent:PATH`` one
+    from a run folder. An agent that cannot be loaded ends the command with one line."""
+    # The application layer resolves names: the library (pneumo_env) never imports these.
+    from agents.policy import load_agent
     from baselines import make_policy
 
     paths = {}
@@ -82,9 +85,10 @@ def _policies(names: list[str], overrides: list[str]) -> list[Any]:
     out = []
     for n in names:
         if n.startswith("agent:"):
-            from pneumo_env.evaluation.sb3_policy import SB3Policy
-
-            out.append(SB3Policy(n.removeprefix("agent:")))
+            try:
+                out.append(load_agent(n.removeprefix("agent:")))
+            except (ValueError, FileNotFoundError, ImportError) as err:
+                raise SystemExit(f"pneumo-env evaluate: {n}: {err}") from None
         else:
             out.append(make_policy(n, paths.get(n)))
     return out

@@ -113,7 +113,7 @@ def test_residual_policy_with_zero_model_scores_as_the_base_in_the_harness():
 @pytest.mark.slow
 def test_short_residual_training_saves_loads_and_evaluates_like_training(tmp_path):
     """The harness policy built from a residual run equals the model on the wrapped env."""
-    from pneumo_env.evaluation.sb3_policy import SB3Policy
+    from agents.policy import SB3Policy
 
     over = [
         "total_timesteps=512",

@@ -1,0 +1,199 @@
+"""Build the shipped agents (``agents/shipped/<name>/``) and check them against their record.
+
+:func:`ship` copies a run folder's model (and ``vecnormalize.pkl``) into the shipped set,
+writes the run's config **frozen** (a residual agent's base controller with every field of
+its config, so a later retune of ``baselines/configs/<base>.yaml`` cannot change the shipped
+agent), records a golden evaluation and writes the manifest. :func:`verify` replays the
+golden evaluation and requires the same actions and positions, bit for bit.
+
+The golden evaluation: :data:`GOLDEN_STEPS` periods of :data:`GOLDEN_ENV_ID` from
+``reset(seed=GOLDEN_SEED)`` with the agent's own observation options, through the
+evaluation harness (:func:`pneumo_env.evaluation.runner.run_episode`). It pins the model,
+the normalisation, the base controller *and* the env: a deliberate change to the plant or
+the env that moves these trajectories needs a re-ship (one command,
+``python scripts/ship_agents.py``), which the diff of ``golden.json`` then shows.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import shutil
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from agents import catalog
+
+GOLDEN_ENV_ID = "PneumoActuatorRandomized-v0"
+"""Random reference steps on a randomised plant: every part of the policy is exercised."""
+GOLDEN_SEED = 0
+GOLDEN_STEPS = 400
+"""PWM periods (8 s) of the golden evaluation."""
+EXTRA_FILES = ("learning_curve.csv", "final_eval.json")
+"""Training records copied beside the model when present (for ``agents.evaluate``'s curves)."""
+
+
+def freeze_config(cfg: dict[str, Any]) -> dict[str, Any]:
+    """A run's resolved config with its residual base controller's config filled in."""
+    from agents.residual import ResidualConfig
+
+    frozen = copy.deepcopy(cfg)
+    if frozen.get("residual") is not None:
+        frozen["residual"] = ResidualConfig.from_dict(frozen["residual"]).frozen()
+    return frozen
+
+
+def record_golden(policy: Any) -> dict[str, Any]:
+    """The golden evaluation of ``policy`` (see the module docstring) as plain data."""
+    from pneumo_env.evaluation.runner import run_episode
+
+    tr = run_episode(policy, GOLDEN_ENV_ID, seed=GOLDEN_SEED, n_steps=GOLDEN_STEPS)
+    return {
+        "env_id": GOLDEN_ENV_ID,
+        "env_kwargs": dict(getattr(policy, "env_kwargs", {})),
+        "seed": GOLDEN_SEED,
+        "steps": GOLDEN_STEPS,
+        "action": [float(v) for v in tr.action],
+        "position": [float(v) for v in tr.position],
+    }
+
+
+def compare_golden(policy: Any, golden: dict[str, Any]) -> None:
+    """Raise AssertionError naming the first period where ``policy`` leaves ``golden``."""
+    now = record_golden(policy)
+    for key in ("env_id", "env_kwargs", "seed", "steps"):
+        if now[key] != golden[key]:
+            raise AssertionError(f"golden {key}={golden[key]!r}, now {now[key]!r}")
+    for key in ("action", "position"):
+        a, b = np.asarray(golden[key]), np.asarray(now[key])
+        if a.shape != b.shape or not np.array_equal(a, b):
+            k = int(np.argmax(a != b)) if a.shape == b.shape else min(a.size, b.size)
+            raise AssertionError(
+                f"{getattr(policy, 'name', policy)}: {key} differs from the golden record "
+                f"first at period {k} ({a[k] if k < a.size else None!r} recorded, "
+                f"{b[k] if k < b.size else None!r} now)"
+            )
+
+
+def verify(name: str) -> None:
+    """Load the shipped agent ``name`` and replay its golden evaluation exactly."""
+    from agents.policy import SB3Policy
+
+    policy = SB3Policy(name)
+    golden = json.loads(policy.files.folder.joinpath(catalog.GOLDEN).read_text())
+    compare_golden(policy, golden)
+
+
+def _dump_yaml(data: dict[str, Any], header: str) -> str:
+    return header + yaml.safe_dump(data, sort_keys=False)
+
+
+def ship(
+    run: str | Path, dest: Path, name: str | None = None, command: str = "", source: str = ""
+) -> Path:
+    """Copy the run folder (or ``.zip`` inside one) ``run`` into ``dest/<name>/``.
+
+    Args:
+        run: run folder of :mod:`agents.train` or a model ``.zip`` inside one.
+        dest: the shipped set's folder (``agents/shipped`` of the checkout).
+        name: shipped name (default: the run folder's name).
+        command: the command that shipped it (recorded in the manifest).
+        source: how to name ``run`` in the records (default: ``run`` as given).
+
+    Returns:
+        The shipped agent's folder. Its ``version`` is that of the agent it replaces if
+        the model, statistics and frozen config are byte-equal, else one more.
+    """
+    from agents.policy import SB3Policy
+
+    files = catalog.locate(Path(run))
+    source = source or str(run)
+    name = name or Path(files.folder).name
+    if not catalog.is_name(name):
+        raise ValueError(f"shipped name {name!r} must match {catalog._NAME.pattern}")
+    stage = dest / f".{name}.staging"
+    shutil.rmtree(stage, ignore_errors=True)
+    stage.mkdir(parents=True)
+    (stage / catalog.MODEL).write_bytes(files.model)
+    if files.vecnormalize is not None:
+        (stage / catalog.VECNORMALIZE).write_bytes(files.vecnormalize)
+    header = (
+        f"# Frozen by scripts/ship_agents.py from {source}:\n"
+        "# the resolved training config, with the residual base controller's full config.\n"
+        "# Do not edit (manifest.json pins it).\n"
+    )
+    (stage / catalog.CONFIG).write_text(_dump_yaml(freeze_config(files.config), header))
+    for extra in EXTRA_FILES:
+        src = Path(files.folder) / extra
+        if src.is_file():
+            shutil.copyfile(src, stage / extra)
+    policy = SB3Policy(stage)
+    golden = record_golden(policy)
+    (stage / catalog.GOLDEN).write_text(json.dumps(golden, indent=1) + "\n")
+    digests = {
+        f.name: catalog.sha256(f.read_bytes()) for f in sorted(stage.iterdir()) if f.is_file()
+    }
+    version = 1
+    old = dest / name / catalog.MANIFEST
+    if old.is_file():
+        before = json.loads(old.read_text())
+        version = before["version"] + (0 if _same_agent(dest / name, stage, digests) else 1)
+    manifest = {
+        "name": name,
+        "version": version,
+        "source": source,
+        "command": command,
+        "label": policy.name,
+        "versions": _versions(),
+        "files": digests,
+    }
+    (stage / catalog.MANIFEST).write_text(json.dumps(manifest, indent=1) + "\n")
+    shutil.rmtree(dest / name, ignore_errors=True)
+    stage.rename(dest / name)
+    return dest / name
+
+
+def _same_agent(old: Path, new: Path, digests: dict[str, str]) -> bool:
+    """Same model, statistics and frozen config (comments aside): the version stays."""
+    before = json.loads((old / catalog.MANIFEST).read_text())["files"]
+    if any(before.get(f) != digests.get(f) for f in (catalog.MODEL, catalog.VECNORMALIZE)):
+        return False
+    config = [yaml.safe_load((d / catalog.CONFIG).read_text()) for d in (old, new)]
+    return config[0] == config[1]
+
+
+def ship_set(
+    runs: list[Path], dest: Path, command: str = "", root: Path | None = None
+) -> list[Path]:
+    """Ship exactly ``runs`` into ``dest``: agents of other names are removed from it.
+
+    Sources are recorded relative to ``root`` (the checkout) when inside it."""
+    names = [Path(r).name if Path(r).suffix != ".zip" else Path(r).parent.name for r in runs]
+    if len(set(names)) != len(names):
+        raise ValueError(f"two runs would ship under one name: {names}")
+    dest.mkdir(parents=True, exist_ok=True)
+    out = []
+    for run, name in zip(runs, names, strict=True):
+        source = str(run)
+        if root is not None and Path(run).resolve().is_relative_to(root):
+            source = str(Path(run).resolve().relative_to(root))
+        out.append(ship(run, dest, name, command, source))
+    for d in dest.iterdir():
+        if d.is_dir() and d.name not in names:
+            shutil.rmtree(d)
+    return out
+
+
+def _versions() -> dict[str, str]:
+    from importlib.metadata import PackageNotFoundError, version
+
+    out = {}
+    for dist in ("stable-baselines3", "torch", "numpy", "gymnasium", "numba"):
+        try:
+            out[dist] = version(dist)
+        except PackageNotFoundError:
+            out[dist] = "absent"
+    return out

@@ -1,0 +1,136 @@
+"""The shipped agents: package data, addressed by name, frozen, reproducing their record."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+import yaml
+
+pytest.importorskip("stable_baselines3")
+
+from agents import catalog, shipping  # noqa: E402
+from agents.policy import SB3Policy  # noqa: E402
+from pneumo_env.demo import DEMO_AGENTS  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+SHIPPED = catalog.shipped_names()
+
+
+def test_the_demo_agents_are_shipped_as_package_data():
+    assert Path(str(catalog.shipped_root())) == ROOT / "agents" / "shipped"
+    assert set(DEMO_AGENTS) <= set(SHIPPED)
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_a_shipped_agent_reproduces_its_golden_record_exactly(name):
+    golden = json.loads((ROOT / "agents/shipped" / name / catalog.GOLDEN).read_text())
+    assert golden["steps"] == shipping.GOLDEN_STEPS == len(golden["action"]) - 1
+    assert len(set(golden["action"])) > 50  # a record of a policy that acts, not of zeros
+    shipping.verify(name)
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_a_shipped_agent_is_its_run_with_the_config_frozen(name):
+    """Same model bytes as the run it came from; the config is the run's, base frozen."""
+    d = ROOT / "agents/shipped" / name
+    manifest = json.loads((d / catalog.MANIFEST).read_text())
+    assert manifest["name"] == name and manifest["version"] >= 1
+    for f, digest in manifest["files"].items():
+        assert catalog.sha256((d / f).read_bytes()) == digest, f
+    frozen = yaml.safe_load((d / catalog.CONFIG).read_text())
+    run = ROOT / manifest["source"]
+    if run.is_dir():  # runs/ is in the checkout (not in the wheel)
+        assert (run / catalog.MODEL).read_bytes() == (d / catalog.MODEL).read_bytes()
+        assert frozen == shipping.freeze_config(yaml.safe_load((run / "config.yaml").read_text()))
+    if frozen.get("residual"):
+        from baselines import CONTROLLERS
+
+        base = frozen["residual"]["base"]
+        fields = set(CONTROLLERS[base].config.__dataclass_fields__)
+        assert set(frozen["residual"]["base_config"]) == fields  # every field, frozen
+
+
+def test_a_retune_of_the_base_controller_does_not_change_a_shipped_agent(tmp_path, monkeypatch):
+    """The residual agent's base is built from its frozen config, not today's tuned file."""
+    import baselines
+
+    name = "ppo_residual_fuzzy_mix_accurate"
+    before = SB3Policy(name)
+    frozen = before.describe()["base_config"]
+    retuned = tmp_path / "configs"
+    shutil.copytree(Path(str(baselines.tuned_dir())), retuned)
+    data = yaml.safe_load((retuned / "fuzzy_i.yaml").read_text())
+    data["u_zero"] = 2.0 * data["u_zero"]
+    (retuned / "fuzzy_i.yaml").write_text(yaml.safe_dump(data))
+    monkeypatch.setattr(baselines, "tuned_dir", lambda: retuned)
+    assert baselines.make_config("fuzzy_i").u_zero == data["u_zero"]  # the retune took
+    after = SB3Policy(name)
+    assert after.describe()["base_config"] == frozen
+    shipping.verify(name)
+
+
+def test_an_agent_is_named_or_a_path():
+    assert catalog.is_name("ppo_randomized") and catalog.is_name("a.b-c_1")
+    for path in ("runs/ppo_randomized", "./ppo_randomized", "x/model.zip", "model.zip", "..", ""):
+        assert not catalog.is_name(path), path
+    assert not catalog.is_name(Path("ppo_randomized"))  # a Path is always a path
+    with pytest.raises(ValueError, match=r"no shipped agent named 'nope'.*shipped: \["):
+        SB3Policy("nope")
+
+
+def test_a_run_folder_loads_like_the_shipped_copy_of_it():
+    name = "sac_randomized"
+    run = ROOT / "runs" / name
+    if not run.is_dir():
+        pytest.skip("no runs/ folder")
+    a, b = SB3Policy(name), SB3Policy(run)
+    assert a.name == b.name == "SAC (sac_randomized)"
+    assert a.env_kwargs == b.env_kwargs
+    golden = json.loads((ROOT / "agents/shipped" / name / catalog.GOLDEN).read_text())
+    shipping.compare_golden(b, golden)
+
+
+def test_a_corrupt_shipped_file_is_refused_naming_it(tmp_path, monkeypatch):
+    shutil.copytree(ROOT / "agents/shipped/sac_randomized", tmp_path / "sac_randomized")
+    model = tmp_path / "sac_randomized" / catalog.MODEL
+    data = bytearray(model.read_bytes())
+    data[len(data) // 2] ^= 0xFF
+    model.write_bytes(bytes(data))
+    monkeypatch.setattr(catalog, "shipped_root", lambda: tmp_path)
+    with pytest.raises(ValueError, match=r"sac_randomized/model\.zip: SHA-256 differs"):
+        SB3Policy("sac_randomized")
+    model.unlink()
+    with pytest.raises(FileNotFoundError, match=r"sac_randomized/model\.zip"):
+        SB3Policy("sac_randomized")
+
+
+def test_ship_is_one_command_and_keeps_the_version_of_an_unchanged_agent(tmp_path):
+    run = ROOT / "runs" / "sac_randomized"
+    if not run.is_dir():
+        pytest.skip("no runs/ folder")
+    dest = tmp_path / "shipped"
+    (dest / "stale_agent").mkdir(parents=True)
+    shipping.ship_set([run], dest, root=ROOT)
+    assert sorted(p.name for p in dest.iterdir()) == ["sac_randomized"]  # exactly the set
+    for f in ("model.zip", "config.yaml", "golden.json"):
+        got = (dest / "sac_randomized" / f).read_bytes()
+        assert got == (ROOT / "agents/shipped/sac_randomized" / f).read_bytes(), f
+    manifests = [
+        json.loads((d / "sac_randomized" / catalog.MANIFEST).read_text())
+        for d in (dest, ROOT / "agents/shipped")
+    ]
+    for m in manifests:
+        m.pop("command")
+    assert manifests[0] == manifests[1]
+    shipping.ship_set([run], dest, root=ROOT)  # again: nothing changed, same version
+    assert json.loads((dest / "sac_randomized" / catalog.MANIFEST).read_text())["version"] == 1
+    other = tmp_path / "sac_randomized"  # a retrained agent of that name: the version moves
+    shutil.copytree(run, other)
+    shutil.copyfile(ROOT / "runs/ppo_randomized/model.zip", other / "model.zip")
+    cfg = yaml.safe_load((other / "config.yaml").read_text())
+    (other / "config.yaml").write_text(yaml.safe_dump({**cfg, "algo": "ppo"}))
+    shipping.ship(other, dest)
+    assert json.loads((dest / "sac_randomized" / catalog.MANIFEST).read_text())["version"] == 2
