@@ -106,8 +106,8 @@ def _git_revision() -> str:
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     out: Path = args.out
+    policies = _policies(args.policies, args.config)  # before any output: a bad name writes none
     out.mkdir(parents=True, exist_ok=True)
-    policies = _policies(args.policies, args.config)
     progress = not args.no_progress
     sections: list[str] = []
     keys = tuple(k for k, _ in tables.CYCLE_COLUMNS)

@@ -70,14 +70,16 @@ def test_normalisation_statistics_and_config_must_agree(sac_run):
         SB3Policy(sac_run)
 
 
-def test_the_cli_turns_a_bad_agent_into_one_line(sac_run):
+def test_the_cli_turns_a_bad_agent_into_one_line(sac_run, tmp_path):
     from pneumo_env.evaluation.cli import main
 
     _edit_config(sac_run, algo="ppo")
+    out = ["--scenarios", "driving", "--duration", "1", "--out", str(tmp_path / "ev")]
     with pytest.raises(SystemExit, match=r"^pneumo-env evaluate: agent:.*holds a SAC model"):
-        main(["--policies", f"agent:{sac_run}", "--scenarios", "driving", "--duration", "1"])
+        main(["--policies", f"agent:{sac_run}", *out])
     with pytest.raises(SystemExit, match=r"no shipped agent named 'no_such_agent'"):
-        main(["--policies", "agent:no_such_agent", "--scenarios", "driving", "--duration", "1"])
+        main(["--policies", "agent:no_such_agent", *out])
+    assert not (tmp_path / "ev").exists()  # nothing written for a command that failed
 
 
 SHORT_PPO = [
