@@ -180,8 +180,11 @@ def with_exported_actor(policy: Any) -> Any:
     """An agent policy of the evaluation harness (``agents.policy``/``SB3Policy``) whose SB3
     model is replaced by its exported :class:`MLPActor` (residual agents keep their base
     controller). Returns the same object, changed; its ``name`` is unchanged."""
-    vecnorm = getattr(policy, "vecnormalize", None)
-    actor = actor_from_sb3(policy.model, vecnorm)
+    model = policy.model
+    vecnorm = getattr(model, "vecnormalize", None)  # agents.policy.NormalizedModel
+    actor = actor_from_sb3(
+        getattr(model, "model", model) if vecnorm is not None else model, vecnorm
+    )
     policy.model = actor
     residual = getattr(policy, "_residual", None)
     if residual is not None:

@@ -8,7 +8,8 @@ Names:
 
 * a classic controller of ``baselines`` (``pid``, ``fuzzy_i``, ``p_feedforward``,
   ``gain_scheduled``, ``resistance_feedforward``, ``oracle``), with its tuned config;
-* ``agent:<run folder or model .zip>`` — a trained SB3 agent, evaluated through its exported
+* ``agent:<name>`` — a shipped agent (``agents/shipped/``), or ``agent:<run folder or .zip>``
+  (a path: it contains a ``/`` or ends in ``.zip``) — a trained SB3 agent, evaluated through its exported
   actor (:mod:`agents.export`: batch-size independent and fast; equal to SB3's deterministic
   ``predict`` within 1e-5).
 """
@@ -29,9 +30,9 @@ def make_policy(spec: str) -> Any:
         raise ValueError(f"policy name {spec!r} must be a non-empty string")
     if spec.startswith("agent:"):
         from agents.export import with_exported_actor
-        from pneumo_env.evaluation.sb3_policy import SB3Policy
+        from agents.policy import load_agent
 
-        return with_exported_actor(SB3Policy(spec[len("agent:") :]))
+        return with_exported_actor(load_agent(spec[len("agent:") :]))
     from baselines import CONTROLLERS
     from baselines import make_policy as make_controller
 
