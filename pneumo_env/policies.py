@@ -8,10 +8,10 @@ Names:
 
 * a classic controller of ``baselines`` (``pid``, ``fuzzy_i``, ``p_feedforward``,
   ``gain_scheduled``, ``resistance_feedforward``, ``oracle``), with its tuned config;
-* ``agent:<name>`` — a shipped agent (``agents/shipped/``), or ``agent:<run folder or .zip>``
-  (a path: it contains a ``/`` or ends in ``.zip``) — a trained SB3 agent, evaluated through its exported
-  actor (:mod:`agents.export`: batch-size independent and fast; equal to SB3's deterministic
-  ``predict`` within 1e-5).
+* ``agent:<name>`` — a shipped agent (``agents/shipped/``), or ``agent:<path>`` (a run
+  folder or a ``.zip`` in one; a path contains a ``/`` or ends in ``.zip``): a trained SB3
+  agent, evaluated through its exported actor (:mod:`agents.export`: batch-size independent
+  and fast; equal to SB3's deterministic ``predict`` within 1e-5).
 """
 
 from __future__ import annotations
