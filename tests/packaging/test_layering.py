@@ -1,7 +1,7 @@
 """Layers: the library ``pneumo_env`` never imports the controllers or the agents.
 
-Only the command line (the application layer) resolves controller and agent names, with
-imports local to its functions.
+Only the application layer — the command line and ``pneumo_env/policies.py``, the resolver of
+policy names the CLI and the suite's workers use — imports them, locally inside functions.
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ import pneumo_env
 
 PACKAGE = Path(pneumo_env.__file__).parent
 UPPER = ("agents", "baselines")
-CLI = {PACKAGE / "cli.py", PACKAGE / "evaluation" / "cli.py"}
+CLI = {PACKAGE / "cli.py", PACKAGE / "evaluation" / "cli.py", PACKAGE / "policies.py"}
 
 
 def _upper_imports(tree: ast.AST) -> list[tuple[ast.AST, str]]:
