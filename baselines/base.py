@@ -24,6 +24,9 @@ from typing import Any, ClassVar
 
 import numpy as np
 
+from pneumo_env.loading import from_mapping, read_mapping
+from pneumo_env.validation import check_range
+
 OBS_POSITION = 0
 OBS_REFERENCE = 1
 OBS_ERROR = 2
@@ -35,9 +38,9 @@ SAMPLE_TIME_S = 0.02
 
 
 def check_field(owner: str, name: str, value: float, lo: float, hi: float) -> None:
-    """Raise ValueError naming ``owner.name``, its value and the allowed range."""
-    if not isinstance(value, (int, float)) or isinstance(value, bool) or not lo <= value <= hi:
-        raise ValueError(f"{owner}.{name}={value!r} is outside the allowed range [{lo}, {hi}]")
+    """Raise ValueError naming ``owner.name``, its value and the allowed range ``[lo, hi]``
+    (:func:`pneumo_env.validation.check_range`)."""
+    check_range(owner, name, value, lo, hi)
 
 
 def clip_duty(u: float) -> float:
@@ -46,35 +49,18 @@ def clip_duty(u: float) -> float:
 
 
 def config_from_dict(cls: type, data: dict[str, Any]) -> Any:
-    """A (nested) frozen config dataclass from a mapping; unknown keys raise ValueError."""
-    fields = {f.name: f for f in dataclasses.fields(cls)}
-    unknown = set(data) - set(fields)
-    if unknown:
-        raise ValueError(
-            f"{cls.__name__} has no field(s) {sorted(unknown)}; valid: {sorted(fields)}"
-        )
-    kwargs = {}
-    for key, value in data.items():
-        f = fields[key]
-        default = f.default
-        if f.default_factory is not dataclasses.MISSING:
-            default = f.default_factory()
-        if dataclasses.is_dataclass(default) and isinstance(value, dict):
-            value = config_from_dict(type(default), value)
-        elif isinstance(value, list):
-            value = tuple(value)
-        kwargs[key] = value
-    return cls(**kwargs)
+    """A (nested) frozen config dataclass from a mapping (:func:`pneumo_env.loading.from_mapping`).
+
+    Raises:
+        ValueError: an unknown key (the message lists the valid ones), a value of the wrong
+            type or out of range.
+    """
+    return from_mapping(cls, data)
 
 
 def load_yaml(path: str | Path) -> dict[str, Any]:
-    import yaml
-
-    with open(path) as fh:
-        data = yaml.safe_load(fh) or {}
-    if not isinstance(data, dict):
-        raise ValueError(f"{path}: expected a mapping, got {type(data).__name__}")
-    return data
+    """The mapping in a controller's YAML config file (errors name the file)."""
+    return read_mapping(path, "controller config")
 
 
 class ClassicController:

@@ -9,6 +9,6 @@ randomization:
   discharge_coefficient_spread: 0.1           # ±10 % part-to-part, each valve
   spring_preload_spread: 0.1                  # ±10 %
   coil_resistance_spread: 0.1                 # ±10 % on R_0
-  supply_pressure_pa: [7.0e5, 8.5e5]          # Pa absolute (nominal 8.2e5)
+  supply_pressure_pa: [7.0e+5, 8.5e+5]        # Pa absolute (nominal 8.2e5)
   friction_scale: [0.5, 1.5]                  # factor on static, Coulomb and viscous friction
   sensor_noise_std: [0.0, 0.005]              # fraction of stroke

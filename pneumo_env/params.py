@@ -4,9 +4,11 @@ The thesis publishes no numbers. Every default below carries its unit and its
 provenance; "ref. set" marks a value taken from the independent starting set in
 ``shared/reference/parameters.md`` and verified here by
 ``tests/physics/test_thesis_properties.py``; ``docs/parameters.md`` has the same table.
-An impossible value raises ``ValueError`` naming the field, the value and the
-allowed range. ``PlantParams.to_array()`` converts once into the flat float64
-vector the numba kernels read (positions named in :mod:`pneumo_env.physics.layout`).
+An impossible value raises :class:`~pneumo_env.errors.UserError` (a ``ValueError``)
+naming the field, the value and the allowed range (validators: :mod:`pneumo_env.validation`;
+files and mappings are read by the strict loader :mod:`pneumo_env.loading`).
+``PlantParams.to_array()`` converts once into the flat float64 vector the numba kernels
+read (positions named in :mod:`pneumo_env.physics.layout`).
 """
 
 from __future__ import annotations
@@ -19,33 +21,25 @@ from typing import Any
 
 import numpy as np
 
+from pneumo_env.errors import UserError
+from pneumo_env.files import atomic_write
+from pneumo_env.loading import from_mapping, read_mapping
 from pneumo_env.physics import layout as L
+from pneumo_env.validation import check_bool, check_choice, check_range
+
+__all__ = [
+    "MU_0",
+    "OFF_PHASES",
+    "CylinderParams",
+    "PlantParams",
+    "SolverParams",
+    "ValveParams",
+    "check_range",
+    "nominal",
+]
 
 MU_0 = 4e-7 * math.pi  # H/m, vacuum permeability (thesis (2.12))
 OFF_PHASES = ("diode", "clamp", "zero")
-
-
-def check_range(
-    owner: str,
-    name: str,
-    value: float,
-    lo: float,
-    hi: float,
-    lo_open: bool = False,
-    hi_open: bool = False,
-) -> None:
-    """Raise ValueError unless lo <= value <= hi (open ends excluded); NaN and ±inf always fail."""
-    ok = isinstance(value, (int, float, np.floating, np.integer)) and not isinstance(value, bool)
-    if ok:
-        v = float(value)
-        ok = math.isfinite(v)
-        ok = ok and (v > lo if lo_open else v >= lo) and (v < hi if hi_open else v <= hi)
-    if not ok:
-        left = "(" if lo_open else "["
-        right = ")" if hi_open else "]"
-        raise ValueError(
-            f"{owner}.{name}={value!r} is outside the allowed range {left}{lo}, {hi}{right}"
-        )
 
 
 def _check_fields(obj: Any, limits: dict[str, tuple]) -> None:
@@ -131,16 +125,13 @@ class ValveParams:
             },
         )
         if self.air_gap_m <= self.stroke_m:
-            raise ValueError(
+            raise UserError(
                 f"ValveParams.air_gap_m={self.air_gap_m!r} must exceed stroke_m={self.stroke_m!r} "
                 "(x_0 > x_p,max, else the force (2.13) is singular inside the stroke)"
             )
-        if self.off_phase not in OFF_PHASES:
-            raise ValueError(
-                f"ValveParams.off_phase={self.off_phase!r} must be one of {OFF_PHASES}"
-            )
+        check_choice("ValveParams", "off_phase", self.off_phase, OFF_PHASES)
         if self.coil_resistance_at_temperature_ohm <= 0.0:
-            raise ValueError(
+            raise UserError(
                 f"ValveParams.coil_temperature_k={self.coil_temperature_k!r} gives a non-positive "
                 f"resistance by (5.1); allowed range ({self.min_coil_temperature_k:.1f}, 1000]"
             )
@@ -223,7 +214,7 @@ class CylinderParams:
             },
         )
         if self.coulomb_friction_n > self.static_friction_n:
-            raise ValueError(
+            raise UserError(
                 f"CylinderParams.coulomb_friction_n={self.coulomb_friction_n!r} must not exceed "
                 f"static_friction_n={self.static_friction_n!r} (allowed range [0, F_s])"
             )
@@ -250,7 +241,7 @@ class SolverParams:
             },
         )
         if self.fine_step_s > self.coarse_step_s or self.piston_step_s > self.coarse_step_s:
-            raise ValueError(
+            raise UserError(
                 f"SolverParams.coarse_step_s={self.coarse_step_s!r} must be at least fine_step_s="
                 f"{self.fine_step_s!r} and piston_step_s={self.piston_step_s!r}"
             )
@@ -291,7 +282,7 @@ class PlantParams:
             ("solver", SolverParams),
         ):
             if not isinstance(getattr(self, name), cls):
-                raise ValueError(
+                raise UserError(
                     f"PlantParams.{name} must be a {cls.__name__}, got {getattr(self, name)!r}"
                 )
         _check_fields(
@@ -314,13 +305,12 @@ class PlantParams:
             1e7,
             True,
         )
-        if not isinstance(self.thermal_model, bool):
-            raise ValueError(f"PlantParams.thermal_model={self.thermal_model!r} must be a bool")
+        check_bool("PlantParams", "thermal_model", self.thermal_model)
         dp_max = self.supply_pressure_pa - self.atmospheric_pressure_pa
         for name in ("supply", "exhaust"):
             v = getattr(self, name)
             if v.spring_preload_n <= v.orifice_area_m2 * dp_max:
-                raise ValueError(
+                raise UserError(
                     f"PlantParams.{name}.spring_preload_n={v.spring_preload_n!r} N must exceed the "
                     f"pressure force {v.orifice_area_m2 * dp_max:.3f} N at full supply pressure "
                     "(2.14): the normally closed valve would open unpowered"
@@ -404,51 +394,29 @@ class PlantParams:
 
     @classmethod
     def from_dict(cls, data: dict[str, Any], base: PlantParams | None = None) -> PlantParams:
-        """Build from a (possibly partial) nested dict; unknown keys are errors."""
-        base = base or cls()
-        if not isinstance(data, dict):
-            raise ValueError(f"PlantParams data must be a mapping, got {type(data).__name__}")
-        changes: dict[str, Any] = {}
-        nested = {
-            "supply": ValveParams,
-            "exhaust": ValveParams,
-            "cylinder": CylinderParams,
-            "solver": SolverParams,
-        }
-        valid = {f.name for f in dataclasses.fields(cls)}
-        for key, value in data.items():
-            if key not in valid:
-                raise ValueError(f"PlantParams has no field {key!r}; valid fields: {sorted(valid)}")
-            if key in nested:
-                sub = getattr(base, key)
-                sub_valid = {f.name for f in dataclasses.fields(nested[key])}
-                if not isinstance(value, dict):
-                    raise ValueError(f"PlantParams.{key} must be a mapping, got {value!r}")
-                unknown = set(value) - sub_valid
-                if unknown:
-                    raise ValueError(
-                        f"{nested[key].__name__} ({key}) has no field {sorted(unknown)[0]!r}; "
-                        f"valid fields: {sorted(sub_valid)}"
-                    )
-                changes[key] = dataclasses.replace(sub, **value)
-            else:
-                changes[key] = value
-        return dataclasses.replace(base, **changes)
+        """Build from a (possibly partial) nested mapping on top of ``base`` (default nominal).
+
+        Raises:
+            UserError: (a ``ValueError``) an unknown key (the message lists the valid ones),
+                a value of the wrong type or out of range.
+        """
+        return from_mapping(cls, data, base=base or cls())
 
     @classmethod
     def from_yaml(cls, path: str | Path) -> PlantParams:
-        import yaml
+        """Load a params file: the fields under a top-level ``plant:`` key, or at the top.
 
-        with open(path) as fh:
-            data = yaml.safe_load(fh) or {}
-        if "plant" in data and isinstance(data["plant"], dict):
-            data = data["plant"]
-        return cls.from_dict(data)
+        Raises:
+            UserError: the file is missing, binary, invalid YAML, empty or not a mapping, or
+                a field is unknown or invalid; the message names the file or the field.
+        """
+        return cls.from_dict(read_mapping(path, "PlantParams", section="plant"))
 
     def to_yaml(self, path: str | Path) -> None:
+        """Write ``{"plant": fields}`` to ``path`` (atomically)."""
         import yaml
 
-        with open(path, "w") as fh:
+        with atomic_write(path) as fh:
             yaml.safe_dump({"plant": self.to_dict()}, fh, sort_keys=False)
 
 

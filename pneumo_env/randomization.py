@@ -22,14 +22,15 @@ What varies and why (thesis chapter 5):
 from __future__ import annotations
 
 import dataclasses
-import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from pneumo_env.loading import from_mapping, read_mapping
 from pneumo_env.params import PlantParams, ValveParams
+from pneumo_env.validation import check_pair
 
 ABSOLUTE_ZERO_C = -273.15
 MAX_COIL_C = 1000.0 + ABSOLUTE_ZERO_C  # ValveParams.coil_temperature_k <= 1000 K
@@ -37,17 +38,7 @@ Range = tuple[float, float]
 
 
 def _as_range(owner: str, name: str, value: Any, lo: float, hi: float) -> Range | None:
-    if value is None:
-        return None
-    try:
-        low, high = (float(v) for v in value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{owner}.{name}={value!r} must be a (low, high) pair or None") from None
-    if not (math.isfinite(low) and math.isfinite(high)) or low > high:
-        raise ValueError(f"{owner}.{name}={value!r}: need finite low <= high")
-    if low < lo or high > hi:
-        raise ValueError(f"{owner}.{name}={value!r} is outside the allowed range [{lo}, {hi}]")
-    return (low, high)
+    return check_pair(owner, name, value, lo, hi)
 
 
 @dataclass(frozen=True, slots=True)
@@ -108,27 +99,23 @@ class RandomizationConfig:
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> RandomizationConfig:
-        """Build from a mapping; unknown keys raise ValueError naming them."""
-        if not isinstance(data, dict):
-            raise ValueError(f"randomization config must be a mapping, got {data!r}")
-        valid = {f.name for f in dataclasses.fields(cls)}
-        for key in data:
-            if key not in valid:
-                raise ValueError(
-                    f"RandomizationConfig has no field {key!r}; valid fields: {sorted(valid)}"
-                )
-        return cls(**data)
+        """Build from a mapping (:func:`pneumo_env.loading.from_mapping`).
+
+        Raises:
+            UserError: (a ``ValueError``) an unknown key (the message lists the valid ones),
+                a value of the wrong type or out of range.
+        """
+        return from_mapping(cls, data)
 
     @classmethod
     def from_yaml(cls, path: str | Path) -> RandomizationConfig:
-        """Load from YAML (optionally under a top-level ``randomization:`` key)."""
-        import yaml
+        """Load from YAML (optionally under a top-level ``randomization:`` key).
 
-        with open(path) as fh:
-            data = yaml.safe_load(fh) or {}
-        if isinstance(data, dict) and isinstance(data.get("randomization"), dict):
-            data = data["randomization"]
-        return cls.from_dict(data)
+        Raises:
+            UserError: the file is missing, binary, invalid YAML, empty or not a mapping,
+                or a field is unknown or invalid.
+        """
+        return cls.from_dict(read_mapping(path, "RandomizationConfig", section="randomization"))
 
     def sample(
         self, rng: np.random.Generator, base: PlantParams
