@@ -15,13 +15,25 @@ baselines' levels on the same held-out episodes drawn in (one panel per evaluati
 
 from __future__ import annotations
 
-import argparse
 import csv
+import io
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import yaml
+
+from pneumo_env.cliutil import (
+    ArgumentParser,
+    cli_main,
+    corrupt_file_errors,
+    duration_s,
+    non_negative_int,
+    user_input,
+)
+from pneumo_env.errors import UserError
+from pneumo_env.files import atomic_write, ensure_writable_dir, read_text, savefig, write_text
+from pneumo_env.loading import read_mapping
 
 DEFAULT_AGENTS = tuple(str(d) for d in sorted(Path("runs").glob("*")) if (d / "model.zip").exists())
 """Every shipped run folder with a ``model.zip``."""
@@ -32,10 +44,14 @@ def load_policies(agent_dirs: list[str], baseline_names: list[str]) -> list[Any]
     from baselines import make_policy
     from pneumo_env.evaluation.sb3_policy import SB3Policy
 
-    policies: list[Any] = [make_policy(n, None) for n in baseline_names]
+    policies: list[Any] = []
+    for n in baseline_names:
+        with user_input(f"--baselines {n}"):
+            policies.append(make_policy(n, None))
     for d in agent_dirs:
         if Path(d).suffix == ".zip" or (Path(d) / "model.zip").exists():
-            policies.append(SB3Policy(d))  # a missing .zip raises FileNotFoundError
+            with user_input(f"--agents {d}", corrupt_file_errors()):
+                policies.append(SB3Policy(d))  # a missing .zip raises FileNotFoundError
         else:
             print(f"skipping {d}: no model.zip")
     return policies
@@ -51,12 +67,25 @@ def scenario_key(cfg: dict[str, Any]) -> str:
     return yaml.safe_dump({"id": cfg["eval_env_id"], "seeds": cfg["eval_seeds"], **kw})
 
 
+def read_run_config(run_dir: str | Path) -> dict[str, Any]:
+    """A run folder's resolved ``config.yaml`` (a UserError names a missing or corrupt one)."""
+    return read_mapping(Path(run_dir) / "config.yaml", "resolved TrainConfig")
+
+
 def read_curve(run_dir: str | Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """A run's ``learning_curve.csv``: environment steps, held-out return mean and std."""
-    rows = list(csv.DictReader((Path(run_dir) / "learning_curve.csv").open()))
-    steps = np.array([float(r["timesteps"]) for r in rows])
-    mean = np.array([float(r["return_mean"]) for r in rows])
-    std = np.array([float(r["return_std"]) for r in rows])
+    """A run's ``learning_curve.csv``: environment steps, held-out return mean and std.
+
+    Raises:
+        UserError: the file is missing, unreadable, empty or lacks a column.
+    """
+    path = Path(run_dir) / "learning_curve.csv"
+    with user_input(str(path)):
+        rows = list(csv.DictReader(io.StringIO(read_text(path, "learning-curve CSV"))))
+        steps = np.array([float(r["timesteps"]) for r in rows])
+        mean = np.array([float(r["return_mean"]) for r in rows])
+        std = np.array([float(r["return_std"]) for r in rows])
+    if steps.size == 0:
+        raise UserError(f"{path}: no evaluation rows")
     return steps, mean, std
 
 
@@ -85,7 +114,7 @@ def learning_curves(agent_dirs: list[str], baseline_names: list[str], path: Path
     for i, d in enumerate(agent_dirs):
         if Path(d).suffix == ".zip" or not (Path(d) / "learning_curve.csv").exists():
             continue
-        cfg = yaml.safe_load((Path(d) / "config.yaml").read_text())
+        cfg = read_run_config(d)
         groups.setdefault(scenario_key(cfg), []).append((i, d, cfg))
     if not groups:
         return
@@ -119,7 +148,7 @@ def learning_curves(agent_dirs: list[str], baseline_names: list[str], path: Path
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    savefig(fig, path, dpi=110)
     plt.close(fig)
 
 
@@ -205,15 +234,17 @@ def merge(dirs: list[Path], out: Path) -> str:
     out.mkdir(parents=True, exist_ok=True)
     write_csv(rows, out / "per_seed.csv")
     write_csv(table_rows, out / "comparison.csv")
-    (out / "comparison.md").write_text(header + text)
+    write_text(out / "comparison.md", header + text)
     return header + text
 
 
+@cli_main("python -m agents.evaluate")
 def main(argv: list[str] | None = None) -> int:
+    """Entry point: a user error is one stderr line and exit code 2."""
     from pneumo_env.evaluation.scenarios import driving_case
     from pneumo_env.evaluation.tables import write_csv
 
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = ArgumentParser(prog="python -m agents.evaluate", description=__doc__.splitlines()[0])
     ap.add_argument(
         "--agents",
         nargs="*",
@@ -221,8 +252,10 @@ def main(argv: list[str] | None = None) -> int:
         help="run folders (their model.zip) or .zip models inside run folders",
     )
     ap.add_argument("--baselines", nargs="*", default=list(DEFAULT_BASELINES))
-    ap.add_argument("--seeds", nargs="*", type=int, default=[0, 1, 2, 3, 4])
-    ap.add_argument("--duration", type=float, default=1800.0, help="seconds of the cycle")
+    ap.add_argument("--seeds", nargs="*", type=non_negative_int, default=[0, 1, 2, 3, 4])
+    ap.add_argument(
+        "--duration", type=duration_s, default=1800.0, help="seconds of the cycle, 0.02-86400"
+    )
     ap.add_argument("--out", type=Path, default=Path("results/agents"))
     ap.add_argument(
         "--merge",
@@ -237,15 +270,19 @@ def main(argv: list[str] | None = None) -> int:
         help="only draw learning_curves.png of the --agents (with the baselines' levels) in --out",
     )
     args = ap.parse_args(argv)
+    ensure_writable_dir(args.out, "--out folder")
+    from baselines import make_config
+
+    for name in args.baselines:  # an unknown name fails here, not after the long work
+        with user_input(f"--baselines {name}"):
+            make_config(name)
     if args.curves_only:
-        args.out.mkdir(parents=True, exist_ok=True)
         learning_curves(args.agents, args.baselines, args.out / "learning_curves.png")
         print(f"wrote {args.out / 'learning_curves.png'}")
         return 0
     if args.merge:
         print(merge(args.merge, args.out))
         return 0
-    args.out.mkdir(parents=True, exist_ok=True)
     policies = load_policies(args.agents, args.baselines)
     rows: list[dict[str, Any]] = []
     text = (
@@ -268,10 +305,11 @@ def main(argv: list[str] | None = None) -> int:
     text += body
     write_csv(rows, args.out / "per_seed.csv")
     write_csv(table_rows, args.out / "comparison.csv")
-    (args.out / "comparison.md").write_text(text)
+    write_text(args.out / "comparison.md", text)
     print(text)
     learning_curves(args.agents, args.baselines, args.out / "learning_curves.png")
-    np.save(args.out / "seeds.npy", np.array(args.seeds))
+    with atomic_write(args.out / "seeds.npy", "wb") as fh:
+        np.save(fh, np.array(args.seeds))
     return 0
 
 

@@ -18,7 +18,6 @@ observation, runs the base controller and the trained model, and returns ``u``).
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass
 from typing import Any
 
@@ -27,6 +26,8 @@ import numpy as np
 from gymnasium import spaces
 
 from baselines.base import OBS_POSITION, OBS_REFERENCE
+from pneumo_env.loading import from_mapping
+from pneumo_env.validation import check_choice, check_mapping, check_range
 
 
 @dataclass(frozen=True)
@@ -49,24 +50,21 @@ class ResidualConfig:
         from baselines import CONTROLLERS
 
         valid = sorted(set(CONTROLLERS) - {"oracle"})
-        if self.base not in valid:
-            raise ValueError(f"ResidualConfig.base={self.base!r} must be one of {valid}")
-        s = self.scale
-        if isinstance(s, bool) or not isinstance(s, (int, float)) or not 0.0 < s <= 2.0:
-            raise ValueError(f"ResidualConfig.scale={s!r} is outside the allowed range (0, 2]")
-        g = self.error_gain
-        if isinstance(g, bool) or not isinstance(g, (int, float)) or not 0.0 <= g <= 1e4:
-            raise ValueError(
-                f"ResidualConfig.error_gain={g!r} is outside the allowed range [0, 10000]"
-            )
+        check_choice("ResidualConfig", "base", self.base, valid)
+        check_range("ResidualConfig", "scale", self.scale, 0.0, 2.0, lo_open=True)
+        check_range("ResidualConfig", "error_gain", self.error_gain, 0.0, 1e4)
+        if self.base_config is not None:
+            check_mapping("ResidualConfig", "base_config", self.base_config)
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> ResidualConfig:
-        valid = {f.name for f in dataclasses.fields(cls)}
-        unknown = sorted(set(data) - valid)
-        if unknown:
-            raise ValueError(f"ResidualConfig has no field(s) {unknown}; valid: {sorted(valid)}")
-        return cls(**data)
+        """Build from a mapping (:func:`pneumo_env.loading.from_mapping`).
+
+        Raises:
+            UserError: (a ``ValueError``) an unknown key (the message lists the valid ones),
+                a value of the wrong type or out of range.
+        """
+        return from_mapping(cls, data)
 
     def make_base(self) -> Any:
         from baselines import make_policy

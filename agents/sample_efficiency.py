@@ -14,13 +14,10 @@ the table says which episodes each run was scored on.
 
 from __future__ import annotations
 
-import argparse
-from pathlib import Path
-
 import numpy as np
-import yaml
 
-from agents.evaluate import baseline_level, read_curve, scenario_key
+from agents.evaluate import baseline_level, read_curve, read_run_config, scenario_key
+from pneumo_env.cliutil import ArgumentParser, cli_main, user_input
 
 CHECKPOINTS = (0, 100_000, 250_000, 500_000, 1_000_000, 2_000_000, 3_000_000)
 
@@ -37,19 +34,27 @@ def first_reaching(steps: np.ndarray, returns: np.ndarray, level: float) -> floa
     return float(steps[hit[0]]) if hit.size else None
 
 
+@cli_main("python -m agents.sample_efficiency")
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    """Entry point: a user error is one stderr line and exit code 2."""
+    ap = ArgumentParser(
+        prog="python -m agents.sample_efficiency", description=__doc__.splitlines()[0]
+    )
     ap.add_argument("runs", nargs="+", help="run folders with learning_curve.csv")
     ap.add_argument("--levels", nargs="*", default=["pid", "fuzzy_i", "p_feedforward"])
     args = ap.parse_args(argv)
+    from baselines import make_config
+
+    for name in args.levels:  # an unknown name fails here, not after the first runs
+        with user_input(f"--levels {name}"):
+            make_config(name)
     head = ["run", "residual on", "held-out episodes"]
     head += [f"return @ {n / 1e6:g}M" for n in CHECKPOINTS] + ["best"]
     head += [f"steps to {name}" for name in args.levels]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     levels_cache: dict[str, tuple[str, dict[str, float]]] = {}
-    for d in args.runs:
-        cfg = yaml.safe_load((Path(d) / "config.yaml").read_text())
-        steps, returns, _ = read_curve(d)
+    runs = [(read_run_config(d), *read_curve(d)[:2]) for d in args.runs]  # inputs first
+    for cfg, steps, returns in runs:
         kw = cfg.get("eval_env_kwargs") or {}
         episodes = f"{cfg['eval_env_id']} {kw.get('reference', 'random_steps')}"
         if kw.get("opening_weight") is not None:

@@ -15,7 +15,6 @@ with package versions), ``learning_curve.csv`` and ``.png`` (held-out evaluation
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
 import json
 import time
@@ -25,6 +24,12 @@ from typing import Any
 
 import numpy as np
 import yaml
+
+from pneumo_env.cliutil import ArgumentParser, cli_main, user_input
+from pneumo_env.errors import UserError
+from pneumo_env.files import atomic_path, ensure_writable_dir, savefig, write_text
+from pneumo_env.loading import from_mapping, read_mapping
+from pneumo_env.validation import check_bool, check_choice, check_int, check_str
 
 ALGOS = ("ppo", "sac")
 
@@ -74,36 +79,57 @@ class TrainConfig:
     on top of that controller, in training and in evaluation; None: the agent acts alone."""
 
     def __post_init__(self) -> None:
-        if self.algo not in ALGOS:
-            raise ValueError(f"TrainConfig.algo={self.algo!r} must be one of {ALGOS}")
+        o = "TrainConfig"
+        check_choice(o, "algo", self.algo, ALGOS)
         for name in ("n_envs", "total_timesteps", "eval_every"):
-            value = getattr(self, name)
-            if not isinstance(value, int) or value < 1:
-                raise ValueError(f"TrainConfig.{name}={value!r} must be an int >= 1")
+            check_int(o, name, getattr(self, name), 1)
+        check_int(o, "checkpoint_every", self.checkpoint_every, 0)
+        check_int(o, "seed", self.seed, 0)
+        for name in ("normalize_obs", "progress_bar"):
+            check_bool(o, name, getattr(self, name))
+        for name in ("name", "env_id", "eval_env_id", "out_dir"):
+            check_str(o, name, getattr(self, name))
+        if not self.name or "/" in self.name or self.name in (".", ".."):
+            raise UserError(f"TrainConfig.name={self.name!r} must be a folder name (no '/')")
         if not self.eval_seeds:
-            raise ValueError("TrainConfig.eval_seeds must not be empty")
+            raise UserError("TrainConfig.eval_seeds must not be empty")
+        for i, seed in enumerate(self.eval_seeds):
+            check_int(o, f"eval_seeds[{i}]", seed, 0)
         if self.residual is not None:
             from agents.residual import ResidualConfig
 
             if not isinstance(self.residual, dict):
-                raise ValueError(f"TrainConfig.residual={self.residual!r} must be a mapping")
+                raise UserError(f"TrainConfig.residual={self.residual!r} must be a mapping")
             ResidualConfig.from_dict(self.residual)  # validates
 
     @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> TrainConfig:
+        """Build from a mapping (:func:`pneumo_env.loading.from_mapping`).
+
+        Raises:
+            UserError: (a ``ValueError``) an unknown key (the message lists the valid ones),
+                a value of the wrong type or out of range.
+        """
+        return from_mapping(cls, data)
+
+    @classmethod
     def from_yaml(cls, path: str | Path, overrides: list[str] | None = None) -> TrainConfig:
-        data = yaml.safe_load(Path(path).read_text()) or {}
+        """Load a YAML config; ``overrides`` are ``key=value`` strings (values parsed as YAML).
+
+        Raises:
+            UserError: the file is missing, binary, invalid YAML, empty or not a mapping; an
+                override is not ``key=value``; a field is unknown or invalid.
+        """
+        data = read_mapping(path, "TrainConfig")
         for item in overrides or []:
             key, sep, value = item.partition("=")
-            if not sep:
-                raise ValueError(f"--set expects key=value, got {item!r}")
-            data[key] = yaml.safe_load(value)
-        valid = {f.name for f in dataclasses.fields(cls)}
-        unknown = sorted(set(data) - valid)
-        if unknown:
-            raise ValueError(
-                f"TrainConfig has no field {unknown[0]!r}; valid fields: {sorted(valid)}"
-            )
-        return cls(**data)
+            if not sep or not key.strip():
+                raise UserError(f"--set expects key=value, got {item!r}")
+            try:
+                data[key.strip()] = yaml.safe_load(value)
+            except yaml.YAMLError:
+                raise UserError(f"--set {item!r}: the value is not valid YAML") from None
+        return cls.from_dict(data)
 
 
 def make_env(env_id: str, env_kwargs: dict[str, Any], residual: dict[str, Any] | None = None):
@@ -176,8 +202,31 @@ def plot_learning_curve(
     ax.grid(alpha=0.3)
     ax.legend()
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    savefig(fig, path, dpi=110)
     plt.close(fig)
+
+
+def save_model(model: Any, path: Path) -> None:
+    """``model.save(path)`` atomically (``path`` ends in ``.zip``)."""
+    with atomic_path(path) as tmp:
+        model.save(tmp)
+
+
+def check_envs(cfg: TrainConfig) -> None:
+    """Build the training and the evaluation env once, so that a bad env ID or option fails
+    before training starts.
+
+    Raises:
+        UserError: naming the config field.
+    """
+    import gymnasium as gym
+
+    for field_name, env_id, kwargs in (
+        ("env_id/env_kwargs", cfg.env_id, cfg.env_kwargs),
+        ("eval_env_id/eval_env_kwargs", cfg.eval_env_id, cfg.eval_env_kwargs),
+    ):
+        with user_input(f"TrainConfig.{field_name}", (gym.error.Error,)):
+            make_env(env_id, kwargs, cfg.residual).close()
 
 
 def train(cfg: TrainConfig) -> Path:
@@ -191,7 +240,7 @@ def train(cfg: TrainConfig) -> Path:
 
     import pneumo_env  # noqa: F401
 
-    run_dir = Path(cfg.out_dir) / cfg.name
+    run_dir = ensure_writable_dir(Path(cfg.out_dir) / cfg.name, "run folder")
     (run_dir / "checkpoints").mkdir(parents=True, exist_ok=True)
     torch.manual_seed(cfg.seed)
     torch.set_num_threads(1)  # reproducible and fair on a 2-core machine
@@ -239,7 +288,7 @@ def train(cfg: TrainConfig) -> Path:
                 self._evaluate()
             if self.next_ckpt and self.num_timesteps >= self.next_ckpt:
                 self.next_ckpt += cfg.checkpoint_every
-                self.model.save(run_dir / "checkpoints" / f"step_{self.num_timesteps}")
+                save_model(self.model, run_dir / "checkpoints" / f"step_{self.num_timesteps}.zip")
             return True
 
         def _evaluate(self) -> None:
@@ -251,7 +300,7 @@ def train(cfg: TrainConfig) -> Path:
                 self.logger.record(f"eval/{key}", value)
             if res["return_mean"] > self.best:
                 self.best = res["return_mean"]
-                self.model.save(run_dir / "best_model")
+                save_model(self.model, run_dir / "best_model.zip")
 
     callback = EvalAndCheckpoint()
     t0 = time.perf_counter()
@@ -263,9 +312,10 @@ def train(cfg: TrainConfig) -> Path:
     wall = time.perf_counter() - t0
 
     # --- outputs
-    model.save(run_dir / "model")
+    save_model(model, run_dir / "model.zip")
     if cfg.normalize_obs:
-        venv.save(str(run_dir / "vecnormalize.pkl"))
+        with atomic_path(run_dir / "vecnormalize.pkl") as tmp:
+            venv.save(str(tmp))
     keys = [
         "timesteps",
         "wall_s",
@@ -275,7 +325,7 @@ def train(cfg: TrainConfig) -> Path:
         "openings_mean",
     ]
     lines = [",".join(keys)] + [",".join(str(r[k]) for k in keys) for r in rows]
-    (run_dir / "learning_curve.csv").write_text("\n".join(lines) + "\n")
+    write_text(run_dir / "learning_curve.csv", "\n".join(lines) + "\n")
     plot_learning_curve(rows, run_dir / "learning_curve.png", f"{cfg.algo.upper()} on {cfg.env_id}")
     resolved = dataclasses.asdict(cfg)
     resolved["_provenance"] = {
@@ -285,14 +335,16 @@ def train(cfg: TrainConfig) -> Path:
         "torch": str(torch.__version__),
         "numpy": str(np.__version__),
     }
-    (run_dir / "config.yaml").write_text(yaml.safe_dump(resolved, sort_keys=False))
-    (run_dir / "final_eval.json").write_text(json.dumps(rows[-1], indent=2))
+    write_text(run_dir / "config.yaml", yaml.safe_dump(resolved, sort_keys=False))
+    write_text(run_dir / "final_eval.json", json.dumps(rows[-1], indent=2))
     venv.close()
     return run_dir
 
 
+@cli_main("python -m agents.train")
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    """Entry point: a user error is one stderr line and exit code 2."""
+    parser = ArgumentParser(prog="python -m agents.train", description=__doc__.splitlines()[0])
     parser.add_argument("--config", required=True, type=Path, help="YAML file of TrainConfig")
     parser.add_argument(
         "--set",
@@ -303,6 +355,8 @@ def main(argv: list[str] | None = None) -> int:
     )
     args = parser.parse_args(argv)
     cfg = TrainConfig.from_yaml(args.config, args.set)
+    ensure_writable_dir(Path(cfg.out_dir) / cfg.name, "run folder")
+    check_envs(cfg)
     run_dir = train(cfg)
     print(f"run written to {run_dir}")
     return 0

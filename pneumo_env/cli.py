@@ -3,19 +3,22 @@
 
 from __future__ import annotations
 
-import argparse
+import sys
 from pathlib import Path
 
+from pneumo_env.cliutil import ArgumentParser, cli_main
+from pneumo_env.files import ensure_writable_dir
 
+
+@cli_main("pneumo-env")
 def main(argv: list[str] | None = None) -> int:
-    import sys
-
+    """Entry point of ``pneumo-env``: a user error is one stderr line and exit code 2."""
     argv = list(sys.argv[1:] if argv is None else argv)
     if argv[:1] == ["evaluate"]:  # its own parser: pneumo-env evaluate --help
         from pneumo_env.evaluation.cli import main as evaluate_main
 
         return evaluate_main(argv[1:])
-    parser = argparse.ArgumentParser(prog="pneumo-env", description=__doc__)
+    parser = ArgumentParser(prog="pneumo-env", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     sub.add_parser(
         "evaluate",
@@ -43,7 +46,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.command == "demo":
         from pneumo_env.demo import run
 
-        run(args.out, quick=args.quick)
+        run(ensure_writable_dir(args.out, "--out folder"), quick=args.quick)
         return 0
     if args.command == "calibrate":
         return calibration_cli.run_calibrate(args)

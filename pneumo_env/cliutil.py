@@ -119,27 +119,44 @@ def float_in(
     return parse
 
 
-duration_s = float_in(0.0, MAX_EPISODE_DURATION_S, lo_open=True)
-"""argparse type: a simulated duration in (0, :data:`MAX_EPISODE_DURATION_S`] seconds."""
+MIN_EPISODE_DURATION_S = 0.02
+"""Shortest simulated episode a command line accepts [s]: one PWM period at 50 Hz."""
+duration_s = float_in(MIN_EPISODE_DURATION_S, MAX_EPISODE_DURATION_S)
+"""argparse type: a simulated duration in [0.02, 86400] s (:data:`MIN_EPISODE_DURATION_S`,
+:data:`MAX_EPISODE_DURATION_S`); 0, negative, nan and inf are rejected."""
 
 
 @contextlib.contextmanager
-def user_input(what: str = "") -> Iterator[None]:
-    """Treat a ``ValueError``/``KeyError``/``TypeError`` raised in the block as a user error.
+def user_input(what: str = "", also: tuple[type[BaseException], ...] = ()) -> Iterator[None]:
+    """Treat a ``ValueError``/``KeyError``/``TypeError`` (and ``also``) raised in the block
+    as a user error.
 
     Use it around the code that turns options and files into objects (before the long work
     starts), where such an error can only come from the input.
 
     Args:
-        what: prefix of the message (e.g. ``"--policies"``).
+        what: prefix of the message (e.g. ``"--policies pid"``).
+        also: further exception types to treat so (e.g. ``zipfile.BadZipFile`` while loading
+            a model file).
     """
     try:
         yield
     except UserError:
         raise
-    except (ValueError, KeyError, TypeError) as exc:
+    except (ValueError, KeyError, TypeError, *also) as exc:
         prefix = f"{what}: " if what else ""
-        raise UserError(f"{prefix}{one_line(exc)}") from exc
+        kind = "" if type(exc) is ValueError else f"{type(exc).__name__}: "
+        raise UserError(f"{prefix}{kind}{one_line(exc)}") from exc
+
+
+def corrupt_file_errors() -> tuple[type[BaseException], ...]:
+    """What reading a corrupt YAML, zip or pickle file raises (for :func:`user_input`)."""
+    import pickle
+    import zipfile
+
+    import yaml
+
+    return (yaml.YAMLError, zipfile.BadZipFile, EOFError, pickle.UnpicklingError)
 
 
 def cli_main(prog: str) -> Callable[[Callable[..., int]], Callable[..., int]]:

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from pneumo_env import analysis as A
+from pneumo_env.files import savefig, write_text
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
 from pneumo_env.plant import Plant
@@ -63,7 +64,7 @@ def plot_fill_vent(
     for a in ax:
         a.grid(alpha=0.3)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    savefig(fig, path, dpi=110)
     plt.close(fig)
 
 
@@ -190,7 +191,7 @@ def run(out: Path, quick: bool = False) -> Path:
         f"Wall time: {time.perf_counter() - t0:.1f} s",
     ]
     text = "\n".join(lines) + "\n"
-    (out / "properties.md").write_text(text)
+    write_text(out / "properties.md", text)
     print(text)
     comparison = run_comparison(out / "comparison", quick=quick)
     print(f"Comparison table: {comparison / 'table.md'}; plots: {comparison}/*.png")

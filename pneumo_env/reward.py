@@ -24,17 +24,24 @@ retuning (e.g. ``w_err = 100``).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
-from pneumo_env.params import check_range
+from pneumo_env.validation import check_bool, check_range
 
 REWARD_TERMS = ("tracking_error", "valve_openings", "duty")
+MAX_WEIGHT = 1e6
+"""Upper bound of every reward weight. Per PWM period |e| <= about 1 (reference and position
+are fractions of the stroke), each valve opens at most about once and the duty magnitude is
+at most 2, so with weights <= 1e6 one step costs < 1e7 and a 90,000-step driving-case
+episode returns > -1e12: finite in float64 and in the float32 buffers of RL libraries, and so
+is the square of that return in a value-function loss (1e24 < 3.4e38). An unbounded weight
+(1e308) overflows the sum to -inf. 1e6 is a million times the default error weight, far
+above any useful tuning (``squared_error`` needs about 100)."""
 
 
 @dataclass(frozen=True, slots=True)
 class RewardWeights:
-    """Weights of the three reward terms (all >= 0)."""
+    """Weights of the three reward terms, each in [0, :data:`MAX_WEIGHT`] = [0, 1e6]."""
 
     error_weight: float = 1.0
     """w_err [1/(fraction of stroke)] per period; the price of tracking error."""
@@ -47,9 +54,8 @@ class RewardWeights:
 
     def __post_init__(self) -> None:
         for name in ("error_weight", "opening_weight", "duty_weight"):
-            check_range("RewardWeights", name, getattr(self, name), 0.0, math.inf)
-        if not isinstance(self.squared_error, bool):
-            raise ValueError(f"RewardWeights.squared_error={self.squared_error!r} must be a bool")
+            check_range("RewardWeights", name, getattr(self, name), 0.0, MAX_WEIGHT)
+        check_bool("RewardWeights", "squared_error", self.squared_error)
 
 
 def reward_terms(

@@ -24,6 +24,7 @@ from baselines.identification import (
     identify_feedforward,
     identify_resistance_sensitivity,
 )
+from pneumo_env.files import atomic_write
 from pneumo_env.params import PlantParams
 
 DEFAULT_OUT = Path(__file__).resolve().parent.parent / "configs/baselines/feedforward_nominal.yaml"
@@ -54,7 +55,7 @@ def main(argv: list[str] | None = None) -> int:
         },
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    with open(args.out, "w") as fh:
+    with atomic_write(args.out) as fh:
         fh.write("# Feedforward duty at the verge of moving the piston (thesis 6.6.1):\n")
         fh.write(
             "# f(y) = c0 + c1*y + c2*y^2 per valve. Written by scripts/identify_feedforward.py\n"

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from pneumo_env.files import atomic_write
 from pneumo_env.references import synthesize_driving_case
 
 DEFAULT_OUT = Path(__file__).resolve().parents[1] / "pneumo_env" / "data" / "driving_case.csv"
@@ -25,14 +26,15 @@ def main() -> None:
     args = parser.parse_args()
     t, r = synthesize_driving_case(seed=args.seed)
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    np.savetxt(
-        args.out,
-        np.column_stack([t, r]),
-        delimiter=",",
-        fmt=("%.1f", "%.4f"),
-        header="time_s,reference",
-        comments="",
-    )
+    with atomic_write(args.out) as fh:
+        np.savetxt(
+            fh,
+            np.column_stack([t, r]),
+            delimiter=",",
+            fmt=("%.1f", "%.4f"),
+            header="time_s,reference",
+            comments="",
+        )
     zero = np.mean(r == 0.0)
     print(f"wrote {args.out}: {len(t)} rows, {t[-1]:.0f} s, {100 * zero:.0f} % of the time at zero")
 

@@ -28,6 +28,7 @@ import yaml
 from baselines import CONTROLLERS, make_config
 from pneumo_env.evaluation.metrics import mean_relative_error
 from pneumo_env.evaluation.runner import run_episode
+from pneumo_env.files import atomic_write
 from pneumo_env.references import synthesize_driving_case
 
 CONFIG_DIR = Path(__file__).resolve().parent.parent / "configs" / "baselines"
@@ -191,7 +192,7 @@ def main(argv: list[str] | None = None) -> int:
                       "reference": f"synthesize_driving_case(seed=1), first {args.duration:g} s",
                       **best}  # fmt: skip
     out = args.out or CONFIG_DIR / f"{args.controller}.yaml"
-    with open(out, "w") as fh:
+    with atomic_write(out) as fh:
         command = " ".join(["python scripts/tune_baselines.py", *(argv or sys.argv[1:])])
         fh.write(f"# Tuned {args.controller} on the nominal plant: {command}\n")
         yaml.safe_dump(_plain(data), fh, sort_keys=False)

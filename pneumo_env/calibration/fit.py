@@ -20,86 +20,22 @@ smooth in θ); the simulation is the numba loop :func:`.simulation.run_periods` 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, fields
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
 from functools import partial
 
 import numpy as np
 from scipy.optimize import least_squares
 
+from pneumo_env.calibration import identifiability as ident
 from pneumo_env.calibration import parameters as fp
 from pneumo_env.calibration.logs import BenchLog
+from pneumo_env.calibration.options import FitOptions
+from pneumo_env.calibration.progress import Progress, duration_text
 from pneumo_env.calibration.simulation import initial_state, run_periods
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
-
-
-@dataclass(frozen=True)
-class FitOptions:
-    """Settings of :func:`calibrate`."""
-
-    names: tuple[str, ...] = ("static",)
-    """Fit parameters (:func:`pneumo_env.calibration.parameters.resolve`)."""
-    starts: int = 4
-    """Local fits: from the base values and from the ``starts − 1`` best screened points."""
-    screen: int = 0
-    """Seeded random points whose cost is evaluated to pick the starts (0 = take the first
-    ``starts − 1`` random points unscreened). The cost has local minima (a pulse near a
-    valve's opening threshold flips, a step error persists over the hold), so this cheap
-    global stage matters."""
-    seed: int = 0
-    """Seed of the random points."""
-    start_spread: float = 0.4
-    """Random points draw θ uniformly in ±start_spread (log-factor: factors 0.67-1.49)."""
-    use_pressure: bool = False
-    """Add pressure residuals (needs a ``pressure_pa`` column)."""
-    pressure_weight: float | None = None
-    """Metres per pascal for the pressure residuals; None = stroke / (P_sup − P_atm)."""
-    max_nfev: int = 40
-    """Residual evaluations per pass and start (scipy counts the Jacobian's separately)."""
-    coarse_diff_step: float = 5e-2
-    """Absolute finite-difference step on θ (≈ 5 % on the value) of the first, coarse pass
-    of every start: the hybrid plant's output is only piecewise smooth in θ (stiction,
-    valve thresholds), and a wide difference sees the trend through the roughness."""
-    diff_step: float = 1e-2
-    """Absolute finite-difference step on θ of the second pass (polish, and the Jacobian of
-    the standard errors); scipy's default (1.5e-8) would only see the roughness."""
-    tolerance: float = 1e-5
-    """``ftol`` and ``xtol`` of least_squares: stop when the cost or θ changes by less than
-    this fraction (θ to 1e-5 is far below its standard error; scipy's 1e-8 would chase
-    the roughness until ``max_nfev``)."""
-    factor_range: tuple[float, float] = fp.DEFAULT_FACTOR_RANGE
-    """Allowed factor on every base value."""
-
-    def __post_init__(self) -> None:
-        for name, lo in (("starts", 1), ("max_nfev", 1), ("screen", 0)):
-            v = getattr(self, name)
-            if not isinstance(v, int) or isinstance(v, bool) or v < lo:
-                raise ValueError(f"FitOptions.{name}={v!r} must be an integer >= {lo}")
-        for name in ("start_spread", "coarse_diff_step", "diff_step", "tolerance"):
-            v = getattr(self, name)
-            if not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
-                raise ValueError(f"FitOptions.{name}={v!r} must be a finite number > 0")
-
-    @classmethod
-    def from_dict(cls, data: dict) -> FitOptions:
-        """Build from a mapping (e.g. the ``fit:`` block of a YAML); unknown keys raise.
-
-        Raises:
-            ValueError: an unknown key (the message lists the valid ones).
-        """
-        valid = {f.name for f in fields(cls)}
-        unknown = set(data) - valid
-        if unknown:
-            raise ValueError(
-                f"FitOptions has no field {sorted(unknown)[0]!r}; valid fields: {sorted(valid)}"
-            )
-        data = dict(data)
-        if isinstance(data.get("names"), str):
-            data["names"] = (data["names"],)
-        for key in ("names", "factor_range"):
-            if key in data:
-                data[key] = tuple(data[key])
-        return cls(**data)
 
 
 @dataclass
@@ -128,6 +64,11 @@ class FitResult:
     at_bound: list[str]
     nfev: int
     starts: list[dict] = field(default_factory=list)
+    identifiable: bool = True
+    """False if the Jacobian at the fitted values is rank deficient at the resolution of
+    :mod:`.identifiability` (then no parameter file is written)."""
+    identifiability: str = ""
+    """Why the fit is not identifiable (empty if it is)."""
 
     def table(self) -> list[dict]:
         """One row per parameter: name, base, fitted, std, relative std."""
@@ -198,6 +139,8 @@ class LogResiduals:
         self.states = np.empty((len(log), L.N_STATE))
         self.n = len(log) * (2 if use_pressure else 1)
         self._last: tuple[np.ndarray, np.ndarray] | None = None
+        self.on_simulate: Callable[[], None] | None = None
+        """Called after every simulation of the log (progress reporting)."""
 
     def params(self, theta: np.ndarray) -> PlantParams:
         return fp.apply(self.base, self.fit, theta)
@@ -234,6 +177,8 @@ class LogResiduals:
         return jac
 
     def _evaluate(self, theta: np.ndarray) -> np.ndarray:
+        if self.on_simulate is not None:
+            self.on_simulate()
         try:
             states = self.simulate(self.params(theta))
         except ValueError:  # a combination PlantParams rejects
@@ -249,7 +194,11 @@ class LogResiduals:
 
 
 def covariance(jac: np.ndarray, cost: float) -> tuple[np.ndarray, float]:
-    """cov(θ) = σ² (JᵀJ)⁻¹ with σ² = 2 V_N / (N − p); pseudo-inverse if JᵀJ is singular."""
+    """cov(θ) = σ² (JᵀJ)⁻¹ with σ² = 2 V_N / (N − p).
+
+    If JᵀJ is singular the pseudo-inverse is used and the variance of every parameter in
+    its null space is +inf (not the pseudo-inverse's 0: the data say nothing about it).
+    """
     n, p = jac.shape
     sigma2 = 2.0 * cost / max(n - p, 1)
     jtj = jac.T @ jac
@@ -259,6 +208,10 @@ def covariance(jac: np.ndarray, cost: float) -> tuple[np.ndarray, float]:
             raise np.linalg.LinAlgError
     except np.linalg.LinAlgError:
         inv = np.linalg.pinv(jtj)
+        _, s, vt = np.linalg.svd(jac, full_matrices=False)
+        null = vt[s <= 1e-12 * max(float(s[0]) if s.size else 0.0, 1e-300)]
+        unknown = np.any(np.abs(null) > 1e-9, axis=0)
+        inv[unknown, unknown] = np.inf
     return sigma2 * inv, sigma2
 
 
@@ -283,28 +236,58 @@ def _screened_starts(
     return [pts[i] for i in np.argsort(costs)[: opt.starts - 1]]
 
 
-def calibrate(log: BenchLog, base: PlantParams, options: FitOptions | None = None) -> FitResult:
+def calibrate(
+    log: BenchLog,
+    base: PlantParams,
+    options: FitOptions | None = None,
+    progress: Callable[[str], None] | None = None,
+) -> FitResult:
     """Fit the parameters named in ``options`` to ``log``, starting from ``base``.
 
     Args:
         log: a validated bench log (:func:`pneumo_env.calibration.logs.load_log`).
         base: the parameter set the fit starts from; unfitted parameters are kept.
         options: fit settings (default :class:`FitOptions`).
+        progress: called with one line of text: the time estimate before the fit (from the
+            timed Jacobian at the start), one line per pass and start, and a line every
+            :data:`PROGRESS_INTERVAL_S` within a long pass. None: silent.
 
     Returns:
         The best start's :class:`FitResult`: the lowest-cost start among those that
         converged (stopped on ``ftol``/``xtol``/``gtol``), else the lowest-cost one, with
         ``converged`` False (every start stopped on ``max_nfev`` or has a non-finite cost).
+        ``identifiable`` is False (and ``identifiability`` says why) if the Jacobian at the
+        fitted values is rank deficient (:mod:`.identifiability`).
+
+    Raises:
+        NotIdentifiableError: (a ``UserError``) before any fitting, if the log has too few rows,
+            no duty, no motion, or a rank-deficient Jacobian at the start.
     """
     opt = options or FitOptions()
     fit = fp.resolve(list(opt.names))
+    names = [p.name for p in fit]
+    stroke = base.cylinder.stroke_m
+    ident.check_log(log, names, stroke)
     lo, hi = fp.bounds(base, fit, opt.factor_range)
+    prog = Progress(progress)
     res_fn = LogResiduals(base, fit, log, opt.use_pressure, opt.pressure_weight)
+    res_fn.on_simulate = prog.simulated
+    t = time.perf_counter()
+    jac0 = res_fn.jacobian(np.zeros(len(fit)), opt.coarse_diff_step, lo, hi)
+    per_sim = (time.perf_counter() - t) / (len(fit) + 1)
+    ident.check_jacobian(jac0, names, stroke, log.source)
+    most = opt.starts * 2 * opt.max_nfev * (len(fit) + 1) + opt.screen
+    prog.say(
+        f"fitting {len(fit)} parameter(s) to {len(log)} rows: one simulation of the log takes "
+        f"{per_sim:.3g} s; the fit runs at most {most} simulations ({opt.starts} start(s) × 2 "
+        f"passes × max_nfev {opt.max_nfev} × {len(fit) + 1}), at most about "
+        f"{duration_text(most * per_sim)}"
+    )
     starts = [np.zeros(len(fit)), *_screened_starts(res_fn, lo, hi, opt)]
     best, best_key, summary = None, (True, math.inf), []
-    for x0 in starts:
+    for i, x0 in enumerate(starts):
         r = x0
-        for step in (opt.coarse_diff_step, opt.diff_step):
+        for label, step in (("coarse", opt.coarse_diff_step), ("fine", opt.diff_step)):
             r = least_squares(
                 res_fn,
                 getattr(r, "x", r),
@@ -315,6 +298,11 @@ def calibrate(log: BenchLog, base: PlantParams, options: FitOptions | None = Non
                 max_nfev=opt.max_nfev,
                 ftol=opt.tolerance,
                 xtol=opt.tolerance,
+            )
+            prog.say(
+                f"start {i + 1}/{len(starts)}, {label} pass: cost {r.cost:.4g} m², status "
+                f"{r.status}; {prog.simulations} simulations, "
+                f"{time.perf_counter() - prog.t0:.0f} s elapsed"
             )
         summary.append(
             {
@@ -337,9 +325,10 @@ def calibrate(log: BenchLog, base: PlantParams, options: FitOptions | None = Non
         p.name for p, t, a, b in zip(fit, theta, lo, hi, strict=True) if min(t - a, b - t) < 1e-6
     ]
     converged = bool(best.status > 0 and math.isfinite(best.cost))
+    problem = ident.rank_problem(best.jac, names, stroke)
     return FitResult(
         params=res_fn.params(theta),
-        names=[p.name for p in fit],
+        names=names,
         theta=theta,
         values=vals,
         base_values=base_v,
@@ -355,4 +344,6 @@ def calibrate(log: BenchLog, base: PlantParams, options: FitOptions | None = Non
         at_bound=at_bound,
         nfev=int(best.nfev),
         starts=summary,
+        identifiable=problem is None,
+        identifiability=problem or "",
     )

@@ -26,6 +26,7 @@ import yaml
 from pneumo_env.calibration import parameters as fp
 from pneumo_env.calibration.logs import BenchLog, write_log
 from pneumo_env.calibration.simulation import simulate_log
+from pneumo_env.files import atomic_write
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
 from pneumo_env.plant import rest_state
@@ -186,7 +187,7 @@ def write_bench_log(
     path = Path(path)
     write_log(log, path)
     side = path.with_suffix(".yaml")
-    with open(side, "w") as fh:
+    with atomic_write(side) as fh:
         yaml.safe_dump({"generator": meta, "plant": params.to_dict()}, fh, sort_keys=False)
     return side
 

@@ -2,7 +2,8 @@
 
 Format
 ------
-A UTF-8 CSV with a header line. Row k describes PWM period k, ``[t_k, t_k + T)``:
+A UTF-8 CSV with a header line (a byte-order mark, as Excel writes it, is accepted). Row k
+describes PWM period k, ``[t_k, t_k + T)``:
 
 =====================  ======  ===========================================================
 column                 unit    meaning
@@ -25,11 +26,16 @@ plant's ``pwm_voltage_v``). Logs sampled faster than the PWM go through :func:`r
 from __future__ import annotations
 
 import csv
+import io
 import math
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+
+from pneumo_env.errors import UserError
+from pneumo_env.files import atomic_write, read_text
 
 REQUIRED = ("time_s", "position_m")
 OPTIONAL = ("pressure_pa", "current_supply_a", "current_exhaust_a")
@@ -40,7 +46,7 @@ DUTY_COLUMNS = {
 }
 
 
-class LogError(ValueError):
+class LogError(UserError):
     """A bench log that cannot be used; the message names the file, column and row."""
 
 
@@ -62,32 +68,51 @@ class BenchLog:
 
 
 def _read_csv(path: Path) -> tuple[list[str], np.ndarray]:
-    with open(path, newline="") as fh:
-        reader = csv.reader(fh)
-        try:
-            header = [h.strip() for h in next(reader)]
-        except StopIteration:
-            raise LogError(f"{path}: empty file, expected a header line") from None
-        rows = []
-        for i, row in enumerate(reader, start=2):
-            if not row:
-                continue
-            if len(row) != len(header):
-                raise LogError(
-                    f"{path}: line {i} has {len(row)} fields, the header has {len(header)}"
-                )
-            vals = []
-            for name, s in zip(header, row, strict=True):
-                try:
-                    vals.append(float(s) if s.strip() else math.nan)
-                except ValueError:
-                    raise LogError(
-                        f"{path}: column {name!r}, line {i}: {s!r} is not a number"
-                    ) from None
-            rows.append(vals)
-    if not rows:
+    """Header and data of a bench-log CSV.
+
+    The data are parsed by numpy's C reader (a 1.5 M-row log in about a second); if that
+    fails (an empty field, a quoted value, a short line, text), the slow row-by-row reader
+    runs to name the column and line of the problem.
+    """
+    try:
+        text = read_text(path, what="bench-log CSV")
+    except UserError as exc:
+        raise LogError(str(exc)) from None
+    first, _, body = text.partition("\n")
+    header = [h.strip() for h in next(csv.reader([first]), [])]
+    if not any(header):
+        raise LogError(f"{path}: empty file, expected a header line")
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # "input contained no data" is handled below
+            data = np.loadtxt(io.StringIO(body), delimiter=",", dtype=float, ndmin=2, comments=None)
+        if data.shape[1] != len(header):
+            raise ValueError("column count")
+    except (ValueError, UserWarning):
+        data = _read_rows(path, header, body)
+    if data.size == 0:
         raise LogError(f"{path}: no data rows")
-    return header, np.array(rows, dtype=float)
+    return header, data
+
+
+def _read_rows(path: Path, header: list[str], body: str) -> np.ndarray:
+    """The slow reader: every row checked, empty fields as NaN (reported by :func:`validate`)."""
+    rows = []
+    for i, row in enumerate(csv.reader(io.StringIO(body)), start=2):
+        if not row:
+            continue
+        if len(row) != len(header):
+            raise LogError(f"{path}: line {i} has {len(row)} fields, the header has {len(header)}")
+        vals = []
+        for name, s in zip(header, row, strict=True):
+            try:
+                vals.append(float(s) if s.strip() else math.nan)
+            except ValueError:
+                raise LogError(
+                    f"{path}: column {name!r}, line {i}: {s!r} is not a number"
+                ) from None
+        rows.append(vals)
+    return np.array(rows, dtype=float).reshape(len(rows), len(header))
 
 
 def _check_range(src: str, name: str, v: np.ndarray, lo: float, hi: float) -> None:
@@ -230,7 +255,7 @@ def write_log(log: BenchLog, path: str | Path) -> None:
     """Write a log in the canonical format (duty fractions; optional columns if present)."""
     cols = {k: v for k, v in _columns(log).items() if v is not None}
     Path(path).parent.mkdir(parents=True, exist_ok=True)
-    with open(path, "w", newline="") as fh:
+    with atomic_write(path, newline="") as fh:
         w = csv.writer(fh)
         w.writerow(list(cols))
         for row in zip(*cols.values(), strict=True):

@@ -9,28 +9,47 @@ from typing import Any
 from pneumo_env.calibration import parameters as fp
 from pneumo_env.calibration.fit import FitResult
 from pneumo_env.calibration.validation import ValidationResult
+from pneumo_env.errors import UserError
+from pneumo_env.files import write_text
+from pneumo_env.loading import read_mapping
 from pneumo_env.params import PlantParams
 
 THESIS_TABLE_4_1 = {"mean_relative_error": 0.039, "max_relative_error": 0.263}
 
 
-def truth_from_sidecar(log_path: Path, fit: FitResult) -> dict[str, float] | None:
-    """True values of the fitted parameters if ``log_path`` has a generator sidecar YAML."""
+def sidecar_plant(log_path: str | Path) -> PlantParams | None:
+    """The true plant of a generated log: its sidecar ``<log>.yaml`` (None if there is none,
+    or if it is not a generator sidecar).
+
+    Raises:
+        UserError: the sidecar exists but is unreadable, corrupt or holds invalid parameters.
+    """
     side = Path(log_path).with_suffix(".yaml")
     if not side.is_file():
         return None
-    import yaml
-
-    data = yaml.safe_load(side.read_text()) or {}
+    data = read_mapping(side, "bench-log sidecar")
     if "generator" not in data or "plant" not in data:
         return None
-    true = PlantParams.from_dict(data["plant"])
-    vals = fp.base_values(true, fp.resolve(fit.names))
-    out = dict(zip(fit.names, map(float, vals), strict=True))
+    try:
+        return PlantParams.from_dict(data["plant"])
+    except UserError as exc:
+        raise UserError(f"{side}: {exc}") from None
+
+
+def truth_values(true: PlantParams, names: list[str]) -> dict[str, float]:
+    """The true values of the fit parameters ``names`` (and A_p/x_0² if both are fitted)."""
+    vals = fp.base_values(true, fp.resolve(names))
+    out = dict(zip(names, map(float, vals), strict=True))
     for a, x in (("pole_area_m2", "air_gap_m"),):
         if a in out and x in out:
             out[f"{a}/{x}^2"] = out[a] / out[x] ** 2
     return out
+
+
+def truth_from_sidecar(log_path: Path, fit: FitResult) -> dict[str, float] | None:
+    """True values of the fitted parameters if ``log_path`` has a generator sidecar YAML."""
+    true = sidecar_plant(log_path)
+    return None if true is None else truth_values(true, fit.names)
 
 
 def report_dict(
@@ -52,6 +71,8 @@ def report_dict(
         "truth": truth,
         "meta": meta or {},
         "converged": fit.converged,
+        "identifiable": fit.identifiable,
+        "identifiability": fit.identifiability,
         "status": fit.status,
         "message": fit.message,
         "cost_V_N_m2": fit.cost,
@@ -76,10 +97,14 @@ def _fmt(v: float) -> str:
 def markdown(rep: dict[str, Any]) -> str:
     """The report as Markdown."""
     ok = "converged" if rep["converged"] else "**NOT CONVERGED** (no parameter file written)"
-    lines = [
-        "# Calibration report",
-        "",
-        f"Fit {ok}: status {rep['status']}, {rep['message']}",
+    lines = ["# Calibration report", "", f"Fit {ok}: status {rep['status']}, {rep['message']}"]
+    if not rep.get("identifiable", True):
+        lines += [
+            "",
+            f"**NOT IDENTIFIABLE** (no parameter file written): {rep['identifiability']}",
+            "",
+        ]
+    lines += [
         f"V_N = {rep['cost_V_N_m2']:.4g} m², σ = {rep['sigma_m'] * 1e3:.4g} mm over "
         f"N = {rep['n_residuals']} residuals; starts: "
         + ", ".join(f"{s['cost']:.3g} (status {s['status']})" for s in rep["starts"]),
@@ -138,8 +163,13 @@ def markdown(rep: dict[str, Any]) -> str:
 
 
 def write_report(rep: dict[str, Any], stem: Path) -> tuple[Path, Path]:
-    """Write ``stem.report.json`` and ``stem.report.md``."""
-    js, md = Path(f"{stem}.report.json"), Path(f"{stem}.report.md")
-    js.write_text(json.dumps(rep, indent=2) + "\n")
-    md.write_text(markdown(rep))
+    """Write ``stem.report.json`` and ``stem.report.md`` (atomically)."""
+    js, md = report_paths(stem)
+    write_text(js, json.dumps(rep, indent=2) + "\n")
+    write_text(md, markdown(rep))
     return js, md
+
+
+def report_paths(stem: Path) -> tuple[Path, Path]:
+    """``stem.report.json`` and ``stem.report.md``."""
+    return Path(f"{stem}.report.json"), Path(f"{stem}.report.md")

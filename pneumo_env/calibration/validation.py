@@ -9,6 +9,7 @@ import numpy as np
 
 from pneumo_env.calibration.logs import BenchLog
 from pneumo_env.calibration.simulation import initial_state, simulate_log
+from pneumo_env.files import savefig
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
 
@@ -97,6 +98,6 @@ def plot_validation(
     fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
+    savefig(fig, path, dpi=110)
     plt.close(fig)
     return path

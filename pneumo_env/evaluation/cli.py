@@ -19,14 +19,24 @@ import time
 from pathlib import Path
 from typing import Any
 
+from pneumo_env.cliutil import (
+    ArgumentParser,
+    cli_main,
+    corrupt_file_errors,
+    duration_s,
+    non_negative_int,
+    user_input,
+)
+from pneumo_env.errors import UserError
 from pneumo_env.evaluation import plots, scenarios, tables
+from pneumo_env.files import ensure_writable_dir, write_text
 
 DEFAULT_POLICIES = ("pid", "fuzzy_i", "p_feedforward", "gain_scheduled", "resistance_feedforward")
 SCENARIOS = ("driving", "randomized", "steps", "robustness")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="pneumo-env evaluate", description=__doc__.split("\n")[0])
+    p = ArgumentParser(prog="pneumo-env evaluate", description=__doc__.split("\n")[0])
     p.add_argument(
         "--policies",
         nargs="+",
@@ -49,17 +59,19 @@ def build_parser() -> argparse.ArgumentParser:
         help="driving: nominal cycle; randomized: randomised plant per seed; "
         "steps: step tests; robustness: coil temperature/diode/spread sweep",
     )
-    p.add_argument("--duration", type=float, default=1800.0, help="driving-case length [s]")
+    p.add_argument(
+        "--duration", type=duration_s, default=1800.0, help="driving-case length [s], 0.02-86400"
+    )
     p.add_argument(
         "--seeds",
-        type=int,
+        type=non_negative_int,
         nargs="+",
         default=[0, 1, 2],
         help="reset seeds of the randomised runs (the nominal run uses the first)",
     )
     p.add_argument(
         "--robustness-duration",
-        type=float,
+        type=duration_s,
         default=300.0,
         help="cycle length of each robustness run [s]",
     )
@@ -77,16 +89,18 @@ def _policies(names: list[str], overrides: list[str]) -> list[Any]:
     for item in overrides:
         name, sep, path = item.partition("=")
         if not sep:
-            raise SystemExit(f"--config {item!r}: expected NAME=YAML")
+            raise UserError(f"--config {item!r}: expected NAME=YAML")
         paths[name] = path
     out = []
     for n in names:
         if n.startswith("agent:"):
             from pneumo_env.evaluation.sb3_policy import SB3Policy
 
-            out.append(SB3Policy(n.removeprefix("agent:")))
+            with user_input(f"--policies {n}", corrupt_file_errors()):
+                out.append(SB3Policy(n.removeprefix("agent:")))
         else:
-            out.append(make_policy(n, paths.get(n)))
+            with user_input(f"--policies {n}"):
+                out.append(make_policy(n, paths.get(n)))
     return out
 
 
@@ -99,10 +113,10 @@ def _git_revision() -> str:
         return "unknown"
 
 
+@cli_main("pneumo-env evaluate")
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
-    out: Path = args.out
-    out.mkdir(parents=True, exist_ok=True)
+    out: Path = ensure_writable_dir(args.out, "--out folder")
     policies = _policies(args.policies, args.config)
     progress = not args.no_progress
     sections: list[str] = []
@@ -165,12 +179,12 @@ def main(argv: list[str] | None = None) -> int:
         argv if argv is not None else sys.argv[1:]
     )
     text = "# Evaluation\n\n`" + command + "`\n\n" + "\n".join(sections)
-    (out / "table.md").write_text(text)
+    write_text(out / "table.md", text)
     record = {"argv": list(argv if argv is not None else sys.argv[1:]), "command": command,
               "seeds": args.seeds, "git_revision": _git_revision(),
               "policies": [p.describe() for p in policies],
               "wall_time_s": time.time() - started}  # fmt: skip
-    (out / "run.json").write_text(json.dumps(record, indent=2, default=str))
+    write_text(out / "run.json", json.dumps(record, indent=2, default=str))
     print(text)
     return 0
 

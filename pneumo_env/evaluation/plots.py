@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 
 from pneumo_env.evaluation.runner import Trajectory
+from pneumo_env.files import savefig
 
 
 def _figure(width: float, height: float) -> Any:
@@ -70,7 +71,7 @@ def plot_cycle(trajectories: dict[str, Trajectory], path: str | Path, title: str
     if title:
         fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(path)
+    savefig(fig, path)
 
 
 def plot_openings(rows: list[dict[str, Any]], path: str | Path) -> None:
@@ -85,7 +86,7 @@ def plot_openings(rows: list[dict[str, Any]], path: str | Path) -> None:
     ax.set_ylabel("valve openings")
     ax.legend()
     fig.tight_layout()
-    fig.savefig(path)
+    savefig(fig, path)
 
 
 def plot_steps(trajectories: dict[str, list[Trajectory]], path: str | Path) -> None:
@@ -104,7 +105,7 @@ def plot_steps(trajectories: dict[str, list[Trajectory]], path: str | Path) -> N
         if j == 0:
             ax.legend(fontsize=6)
     fig.tight_layout()
-    fig.savefig(path)
+    savefig(fig, path)
 
 
 def plot_robustness(rows: list[dict[str, Any]], path: str | Path) -> None:
@@ -128,4 +129,4 @@ def plot_robustness(rows: list[dict[str, Any]], path: str | Path) -> None:
             if i == 0 and j == 0:
                 ax.legend(fontsize=6)
     fig.tight_layout()
-    fig.savefig(path)
+    savefig(fig, path)

@@ -9,6 +9,8 @@ from typing import Any
 
 import numpy as np
 
+from pneumo_env.files import atomic_write
+
 THESIS_ROWS = (
     {"policy": "thesis PID (simulation)", "mean_rel_error_pct": 2.04,
      "mean_rel_error_0-40s_pct": 2.22, "mean_rel_error_1260-1360s_pct": 5.01,
@@ -87,7 +89,7 @@ def write_csv(rows: list[dict[str, Any]], path: str | Path) -> None:
     keys: list[str] = []
     for row in rows:
         keys += [k for k in row if k not in keys]
-    with open(path, "w", newline="") as fh:
+    with atomic_write(path, newline="") as fh:
         writer = csv.DictWriter(fh, fieldnames=keys)
         writer.writeheader()
         writer.writerows(rows)
