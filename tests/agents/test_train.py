@@ -51,7 +51,8 @@ def test_short_training_saves_loads_and_reproduces(algo, tmp_path, monkeypatch):
     save = cls.save
 
     def spy(self, path, *args, **kwargs):
-        if Path(path).name in ("model", "model.zip"):
+        name = Path(path).name  # train() saves atomically: via ".model.zip.<id>.tmp.zip"
+        if name in ("model", "model.zip") or name.startswith(".model.zip."):
             trained["model"] = self
         return save(self, path, *args, **kwargs)
 
