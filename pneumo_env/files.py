@@ -160,6 +160,6 @@ def remove_stale(path: str | Path) -> bool:
     """
     try:
         Path(path).unlink()
-    except FileNotFoundError:
+    except (FileNotFoundError, NotADirectoryError):  # nothing there
         return False
     return True

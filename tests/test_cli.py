@@ -32,16 +32,14 @@ def test_every_demo_agent_is_shipped_with_its_model_and_config():
 
 
 def test_evaluate_is_forwarded_with_its_own_parser(capsys):
-    with pytest.raises(SystemExit) as err:
-        main(["evaluate", "--help"])
-    assert err.value.code == 0
+    assert main(["evaluate", "--help"]) == 0  # main returns argparse's exit code
     assert "--policies" in capsys.readouterr().out
 
 
-def test_unknown_command_is_an_error():
-    with pytest.raises(SystemExit) as err:
-        main(["fly"])
-    assert err.value.code == 2
+def test_unknown_command_is_an_error(capsys):
+    assert main(["fly"]) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and "invalid choice: 'fly'" in err
 
 
 @pytest.mark.slow
