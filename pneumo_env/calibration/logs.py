@@ -39,6 +39,7 @@ from pneumo_env.files import atomic_write, read_text
 
 REQUIRED = ("time_s", "position_m")
 OPTIONAL = ("pressure_pa", "current_supply_a", "current_exhaust_a")
+_SNIFF_BYTES = 65536
 DUTY_COLUMNS = {
     "fraction": ("duty_supply", "duty_exhaust"),
     "percent": ("duty_supply_pct", "duty_exhaust_pct"),
@@ -70,10 +71,41 @@ class BenchLog:
 def _read_csv(path: Path) -> tuple[list[str], np.ndarray]:
     """Header and data of a bench-log CSV.
 
-    The data are parsed by numpy's C reader (a 1.5 M-row log in about a second); if that
-    fails (an empty field, a quoted value, a short line, text), the slow row-by-row reader
-    runs to name the column and line of the problem.
+    The data are parsed by numpy's C reader straight from the file (a 1.5 M-row, 85 MB log
+    in about a second, memory ≈ the array); if that fails (an empty field, a quoted value, a
+    short line, text, bad UTF-8), the slow row-by-row reader runs to name the column and
+    line of the problem.
     """
+    try:
+        with open(path, "rb") as fh:
+            head = fh.read(_SNIFF_BYTES)
+    except OSError:
+        head = b""  # read_text below names the problem
+    if not head or b"\x00" in head:
+        return _read_slow(path)
+    first = head.split(b"\n", 1)[0].decode("utf-8-sig", errors="replace")
+    header = [h.strip() for h in next(csv.reader([first]), [])]
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # "input contained no data": the slow path says so
+            data = np.loadtxt(
+                path,
+                delimiter=",",
+                dtype=float,
+                ndmin=2,
+                skiprows=1,
+                comments=None,
+                encoding="utf-8-sig",
+            )
+        if data.shape[1] != len(header) or not any(header):
+            raise ValueError("column count")
+    except (ValueError, UnicodeDecodeError, UserWarning):
+        return _read_slow(path)
+    return header, data
+
+
+def _read_slow(path: Path) -> tuple[list[str], np.ndarray]:
+    """The whole file as text, then row by row: every problem named with its line."""
     try:
         text = read_text(path, what="bench-log CSV")
     except UserError as exc:
@@ -82,14 +114,7 @@ def _read_csv(path: Path) -> tuple[list[str], np.ndarray]:
     header = [h.strip() for h in next(csv.reader([first]), [])]
     if not any(header):
         raise LogError(f"{path}: empty file, expected a header line")
-    try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("error")  # "input contained no data" is handled below
-            data = np.loadtxt(io.StringIO(body), delimiter=",", dtype=float, ndmin=2, comments=None)
-        if data.shape[1] != len(header):
-            raise ValueError("column count")
-    except (ValueError, UserWarning):
-        data = _read_rows(path, header, body)
+    data = _read_rows(path, header, body)
     if data.size == 0:
         raise LogError(f"{path}: no data rows")
     return header, data
