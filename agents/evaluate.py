@@ -49,6 +49,8 @@ def load_policies(agent_dirs: list[str], baseline_names: list[str]) -> list[Any]
         with user_input(f"--baselines {n}"):
             policies.append(make_policy(n, None))
     for d in agent_dirs:
+        if not Path(d).exists():
+            raise UserError(f"--agents {d}: no such file or folder")
         if Path(d).suffix == ".zip" or (Path(d) / "model.zip").exists():
             with user_input(f"--agents {d}", corrupt_file_errors()):
                 policies.append(SB3Policy(d))  # a missing .zip raises FileNotFoundError
@@ -67,9 +69,22 @@ def scenario_key(cfg: dict[str, Any]) -> str:
     return yaml.safe_dump({"id": cfg["eval_env_id"], "seeds": cfg["eval_seeds"], **kw})
 
 
+RUN_CONFIG_KEYS = ("name", "algo", "eval_env_id", "eval_seeds")
+"""Keys of a run's resolved ``config.yaml`` that the comparison reads."""
+
+
 def read_run_config(run_dir: str | Path) -> dict[str, Any]:
-    """A run folder's resolved ``config.yaml`` (a UserError names a missing or corrupt one)."""
-    return read_mapping(Path(run_dir) / "config.yaml", "resolved TrainConfig")
+    """A run folder's resolved ``config.yaml``.
+
+    Raises:
+        UserError: the file is missing, corrupt or lacks one of :data:`RUN_CONFIG_KEYS`.
+    """
+    path = Path(run_dir) / "config.yaml"
+    cfg = read_mapping(path, "resolved TrainConfig")
+    missing = [k for k in RUN_CONFIG_KEYS if k not in cfg]
+    if missing:
+        raise UserError(f"{path}: not a run config of agents.train: no {missing}")
+    return cfg
 
 
 def read_curve(run_dir: str | Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -270,12 +285,12 @@ def main(argv: list[str] | None = None) -> int:
         help="only draw learning_curves.png of the --agents (with the baselines' levels) in --out",
     )
     args = ap.parse_args(argv)
-    ensure_writable_dir(args.out, "--out folder")
     from baselines import make_config
 
     for name in args.baselines:  # an unknown name fails here, not after the long work
         with user_input(f"--baselines {name}"):
             make_config(name)
+    ensure_writable_dir(args.out, "--out folder")
     if args.curves_only:
         learning_curves(args.agents, args.baselines, args.out / "learning_curves.png")
         print(f"wrote {args.out / 'learning_curves.png'}")

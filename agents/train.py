@@ -355,8 +355,8 @@ def main(argv: list[str] | None = None) -> int:
     )
     args = parser.parse_args(argv)
     cfg = TrainConfig.from_yaml(args.config, args.set)
-    ensure_writable_dir(Path(cfg.out_dir) / cfg.name, "run folder")
     check_envs(cfg)
+    ensure_writable_dir(Path(cfg.out_dir) / cfg.name, "run folder")
     run_dir = train(cfg)
     print(f"run written to {run_dir}")
     return 0

@@ -266,7 +266,12 @@ def cli_files(tmp_path_factory, files) -> dict[str, Path]:
     run = d / "corrupt_run"
     run.mkdir()
     (run / "model.zip").write_bytes(b"PK\x03\x04 not really a zip")
-    (run / "config.yaml").write_text("algo: ppo\nname: corrupt\n")
+    (run / "config.yaml").write_text(
+        "algo: ppo\nname: corrupt\neval_env_id: PneumoActuator-v0\neval_seeds: [0]\n"
+    )
+    partial = d / "partial_run"
+    partial.mkdir()
+    (partial / "config.yaml").write_text("algo: ppo\n")
     (run / "learning_curve.csv").write_text("timesteps,return_mean\n0,abc\n")
     return {
         **{k: files / k for k in BROKEN},
@@ -278,6 +283,7 @@ def cli_files(tmp_path_factory, files) -> dict[str, Path]:
         "under_file": d / "a_file" / "sub",
         "out": d / "out",
         "run": run,
+        "partial_run": partial,
     }
 
 
@@ -395,6 +401,9 @@ CLI_CASES = [
      ["--agents", "{run}", "--baselines", "--out", OUT], "--agents"),
     ("sample_efficiency missing", _sample_eff, ["{missing.yaml}"], "config.yaml"),
     ("sample_efficiency corrupt", _sample_eff, ["{run}"], "learning_curve.csv"),
+    ("sample_efficiency partial", _sample_eff, ["{partial_run}"], "not a run config"),
+    ("agents.evaluate no folder", _agents_eval,
+     ["--agents", "{missing.yaml}", "--baselines", "--out", OUT], "no such file or folder"),
     ("sample_efficiency level", _sample_eff, ["{run}", "--levels", "bogus"], "unknown controller"),
 ]  # fmt: skip
 

@@ -116,8 +116,8 @@ def _git_revision() -> str:
 @cli_main("pneumo-env evaluate")
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    policies = _policies(args.policies, args.config)  # bad names fail before any folder is made
     out: Path = ensure_writable_dir(args.out, "--out folder")
-    policies = _policies(args.policies, args.config)
     progress = not args.no_progress
     sections: list[str] = []
     keys = tuple(k for k, _ in tables.CYCLE_COLUMNS)
