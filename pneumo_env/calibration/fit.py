@@ -272,9 +272,10 @@ def calibrate(
     prog = Progress(progress)
     res_fn = LogResiduals(base, fit, log, opt.use_pressure, opt.pressure_weight)
     res_fn.on_simulate = prog.simulated
+    res_fn(np.zeros(len(fit)))  # the first simulation also loads the compiled kernel
     t = time.perf_counter()
-    jac0 = res_fn.jacobian(np.zeros(len(fit)), opt.coarse_diff_step, lo, hi)
-    per_sim = (time.perf_counter() - t) / (len(fit) + 1)
+    jac0 = res_fn.jacobian(np.zeros(len(fit)), opt.coarse_diff_step, lo, hi)  # p more
+    per_sim = (time.perf_counter() - t) / len(fit)
     ident.check_jacobian(jac0, names, stroke, log.source)
     most = opt.starts * 2 * opt.max_nfev * (len(fit) + 1) + opt.screen
     prog.say(
