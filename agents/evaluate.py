@@ -18,13 +18,25 @@ baselines' levels on the same held-out episodes drawn in (one panel per evaluati
 
 from __future__ import annotations
 
-import argparse
 import csv
+import io
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import yaml
+
+from pneumo_env.cliutil import (
+    ArgumentParser,
+    cli_main,
+    corrupt_file_errors,
+    duration_s,
+    non_negative_int,
+    user_input,
+)
+from pneumo_env.errors import UserError
+from pneumo_env.files import atomic_write, ensure_writable_dir, read_text, savefig, write_text
+from pneumo_env.loading import read_mapping
 
 DEFAULT_BASELINES = ("pid", "fuzzy_i", "p_feedforward")
 
@@ -35,8 +47,14 @@ def load_policies(agents: list[str], baseline_names: list[str]) -> list[Any]:
     from agents.policy import SB3Policy
     from baselines import make_policy
 
-    policies: list[Any] = [make_policy(n, None) for n in baseline_names]
-    return policies + [SB3Policy(a) for a in agents]
+    policies: list[Any] = []
+    for n in baseline_names:
+        with user_input(f"--baselines {n}"):
+            policies.append(make_policy(n, None))
+    for a in agents:
+        with user_input(f"--agents {a}", corrupt_file_errors()):
+            policies.append(SB3Policy(a))
+    return policies
 
 
 def scenario_key(cfg: dict[str, Any]) -> str:
@@ -49,17 +67,47 @@ def scenario_key(cfg: dict[str, Any]) -> str:
     return yaml.safe_dump({"id": cfg["eval_env_id"], "seeds": cfg["eval_seeds"], **kw})
 
 
+RUN_CONFIG_KEYS = ("name", "algo", "eval_env_id", "eval_seeds")
+"""Keys of a run's resolved ``config.yaml`` that the comparison reads."""
+
+
+def _folder(run_dir: Any) -> Path:
+    """A run folder, or a shipped agent's folder by name."""
+    from agents import catalog
+
+    return Path(str(catalog.folder(run_dir))) if isinstance(run_dir, str) else Path(run_dir)
+
+
+def read_run_config(run_dir: Any) -> dict[str, Any]:
+    """A run folder's resolved ``config.yaml``.
+
+    Raises:
+        UserError: the file is missing, corrupt or lacks one of :data:`RUN_CONFIG_KEYS`.
+    """
+    path = _folder(run_dir) / "config.yaml"
+    cfg = read_mapping(path, "resolved TrainConfig")
+    missing = [k for k in RUN_CONFIG_KEYS if k not in cfg]
+    if missing:
+        raise UserError(f"{path}: not a run config of agents.train: no {missing}")
+    return cfg
+
+
 def read_curve(run_dir: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """A run's ``learning_curve.csv``: environment steps, held-out return mean and std.
 
-    ``run_dir``: a run folder, or a shipped agent's name or folder."""
-    from agents import catalog
+    ``run_dir``: a run folder, or a shipped agent's name or folder.
 
-    folder = catalog.folder(run_dir) if isinstance(run_dir, str) else run_dir
-    rows = list(csv.DictReader(folder.joinpath("learning_curve.csv").read_text().splitlines()))
-    steps = np.array([float(r["timesteps"]) for r in rows])
-    mean = np.array([float(r["return_mean"]) for r in rows])
-    std = np.array([float(r["return_std"]) for r in rows])
+    Raises:
+        UserError: the file is missing, unreadable, empty or lacks a column.
+    """
+    path = _folder(run_dir) / "learning_curve.csv"
+    with user_input(str(path)):
+        rows = list(csv.DictReader(io.StringIO(read_text(path, "learning-curve CSV"))))
+        steps = np.array([float(r["timesteps"]) for r in rows])
+        mean = np.array([float(r["return_mean"]) for r in rows])
+        std = np.array([float(r["return_std"]) for r in rows])
+    if steps.size == 0:
+        raise UserError(f"{path}: no evaluation rows")
     return steps, mean, std
 
 
@@ -84,16 +132,14 @@ def learning_curves(agent_dirs: list[str], baseline_names: list[str], path: Path
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from agents import catalog
-
     groups: dict[str, list[tuple[int, Any, dict[str, Any]]]] = {}
     for i, spec in enumerate(agent_dirs):
         if str(spec).endswith(".zip"):
             continue
-        d = catalog.folder(spec)
-        if not d.joinpath("learning_curve.csv").is_file():
+        d = _folder(spec)
+        if not (d / "learning_curve.csv").is_file():
             continue
-        cfg = yaml.safe_load(d.joinpath("config.yaml").read_text())
+        cfg = read_run_config(d)
         groups.setdefault(scenario_key(cfg), []).append((i, d, cfg))
     if not groups:
         return
@@ -127,7 +173,7 @@ def learning_curves(agent_dirs: list[str], baseline_names: list[str], path: Path
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    savefig(fig, path, dpi=110)
     plt.close(fig)
 
 
@@ -213,15 +259,17 @@ def merge(dirs: list[Path], out: Path) -> str:
     out.mkdir(parents=True, exist_ok=True)
     write_csv(rows, out / "per_seed.csv")
     write_csv(table_rows, out / "comparison.csv")
-    (out / "comparison.md").write_text(header + text)
+    write_text(out / "comparison.md", header + text)
     return header + text
 
 
+@cli_main("python -m agents.evaluate")
 def main(argv: list[str] | None = None) -> int:
+    """Entry point: a user error is one stderr line and exit code 2."""
     from pneumo_env.evaluation.scenarios import driving_case
     from pneumo_env.evaluation.tables import write_csv
 
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = ArgumentParser(prog="python -m agents.evaluate", description=__doc__.splitlines()[0])
     ap.add_argument(
         "--agents",
         nargs="*",
@@ -230,8 +278,10 @@ def main(argv: list[str] | None = None) -> int:
         "run folders (default: every shipped agent)",
     )
     ap.add_argument("--baselines", nargs="*", default=list(DEFAULT_BASELINES))
-    ap.add_argument("--seeds", nargs="*", type=int, default=[0, 1, 2, 3, 4])
-    ap.add_argument("--duration", type=float, default=1800.0, help="seconds of the cycle")
+    ap.add_argument("--seeds", nargs="*", type=non_negative_int, default=[0, 1, 2, 3, 4])
+    ap.add_argument(
+        "--duration", type=duration_s, default=1800.0, help="seconds of the cycle, 0.02-86400"
+    )
     ap.add_argument("--out", type=Path, default=Path("results/agents"))
     ap.add_argument(
         "--merge",
@@ -250,15 +300,19 @@ def main(argv: list[str] | None = None) -> int:
         from agents.catalog import shipped_names
 
         args.agents = shipped_names()
+    from baselines import make_config
+
+    for name in args.baselines:  # an unknown name fails here, not after the long work
+        with user_input(f"--baselines {name}"):
+            make_config(name)
+    ensure_writable_dir(args.out, "--out folder")
     if args.curves_only:
-        args.out.mkdir(parents=True, exist_ok=True)
         learning_curves(args.agents, args.baselines, args.out / "learning_curves.png")
         print(f"wrote {args.out / 'learning_curves.png'}")
         return 0
     if args.merge:
         print(merge(args.merge, args.out))
         return 0
-    args.out.mkdir(parents=True, exist_ok=True)
     policies = load_policies(args.agents, args.baselines)
     rows: list[dict[str, Any]] = []
     text = (
@@ -281,10 +335,11 @@ def main(argv: list[str] | None = None) -> int:
     text += body
     write_csv(rows, args.out / "per_seed.csv")
     write_csv(table_rows, args.out / "comparison.csv")
-    (args.out / "comparison.md").write_text(text)
+    write_text(args.out / "comparison.md", text)
     print(text)
     learning_curves(args.agents, args.baselines, args.out / "learning_curves.png")
-    np.save(args.out / "seeds.npy", np.array(args.seeds))
+    with atomic_write(args.out / "seeds.npy", "wb") as fh:
+        np.save(fh, np.array(args.seeds))
     return 0
 
 

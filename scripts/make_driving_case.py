@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from pneumo_env.benchmark import family_names, get_family
+from pneumo_env.files import atomic_write
 from pneumo_env.references import synthesize_driving_case
 
 DEFAULT_OUT = Path(__file__).resolve().parents[1] / "pneumo_env" / "data" / "driving_case.csv"
@@ -67,8 +68,9 @@ def main(argv: list[str] | None = None) -> Path:
             print(f"warning: seed {args.seed} is a TRAIN seed of {args.family}")
     out.parent.mkdir(parents=True, exist_ok=True)
     fmt = ("%.1f", "%.4f") if args.family is None else ("%.6f", "%.6f")
-    np.savetxt(out, np.column_stack([t, r]), delimiter=",", fmt=fmt, header="time_s,reference",
-               comments="")  # fmt: skip
+    with atomic_write(out) as fh:
+        np.savetxt(fh, np.column_stack([t, r]), delimiter=",", fmt=fmt, header="time_s,reference",
+                   comments="")  # fmt: skip
     zero = np.mean(r == 0.0)
     print(f"wrote {out}: {label}, {len(t)} rows, {t[-1]:.0f} s, {100 * zero:.0f} % at zero")
     return out

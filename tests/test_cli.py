@@ -38,16 +38,14 @@ def test_the_demo_names_its_agents_and_a_missing_one_is_an_error(tmp_path, monke
 
 
 def test_evaluate_is_forwarded_with_its_own_parser(capsys):
-    with pytest.raises(SystemExit) as err:
-        main(["evaluate", "--help"])
-    assert err.value.code == 0
+    assert main(["evaluate", "--help"]) == 0  # main returns argparse's exit code
     assert "--policies" in capsys.readouterr().out
 
 
-def test_unknown_command_is_an_error():
-    with pytest.raises(SystemExit) as err:
-        main(["fly"])
-    assert err.value.code == 2
+def test_unknown_command_is_an_error(capsys):
+    assert main(["fly"]) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and "invalid choice: 'fly'" in err
 
 
 @pytest.mark.slow

@@ -42,7 +42,7 @@ def test_editing_the_plant_set_file_changes_the_registered_env(tmp_path, monkeyp
     from pneumo_env import plant_sets
 
     edited = tmp_path / "default.yaml"
-    edited.write_text("randomization:\n  supply_pressure_pa: [6.9e5, 6.9e5]\n")
+    edited.write_text("randomization:\n  supply_pressure_pa: [6.9e+5, 6.9e+5]\n")
     real = plant_sets.plant_set_file
     monkeypatch.setattr(
         plant_sets,

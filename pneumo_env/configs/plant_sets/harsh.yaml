@@ -9,7 +9,7 @@ randomization:
   discharge_coefficient_spread: 0.1
   spring_preload_spread: 0.1
   coil_resistance_spread: 0.1
-  supply_pressure_pa: [7.0e5, 7.5e5]
+  supply_pressure_pa: [7.0e+5, 7.5e+5]
   friction_scale: [1.0, 1.5]
   sensor_noise_std: [0.002, 0.005]
   infeasible: redraw

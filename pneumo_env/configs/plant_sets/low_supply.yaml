@@ -2,5 +2,5 @@
 # Ranges (low, high) drawn uniformly per episode on top of the env's base plant; see
 # pneumo_env.randomization.RandomizationConfig for every field. This file is the definition.
 randomization:
-  supply_pressure_pa: [7.0e5, 7.5e5]
+  supply_pressure_pa: [7.0e+5, 7.5e+5]
   infeasible: redraw
