@@ -18,6 +18,7 @@ observation, runs the base controller and the trained model, and returns ``u``).
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from typing import Any
 

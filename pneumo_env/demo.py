@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from pneumo_env import analysis as A
+from pneumo_env.errors import UserError
 from pneumo_env.files import savefig, write_text
 from pneumo_env.params import PlantParams, plant_params
 from pneumo_env.physics import layout as L
@@ -187,15 +188,23 @@ def shipped_agents(names: tuple[str, ...] | None = None) -> list[str]:
 
 def run_comparison(out: Path, quick: bool = False) -> Path:
     """The controller/agent comparison of the README, via ``pneumo-env evaluate``."""
+    from agents import catalog
     from pneumo_env.evaluation.cli import main as evaluate_main
 
+    for name in DEMO_AGENTS:  # a missing agent stops the demo before any work, in one line
+        try:
+            catalog.folder(name)
+        except (ValueError, FileNotFoundError) as err:
+            raise UserError(f"demo agent agent:{name}: {err}") from None
     policies = list(COMPARISON_POLICIES) + shipped_agents()
     argv = ["--policies", *policies, "--out", str(out)]
     if quick:
         argv += ["--scenarios", "driving", "--duration", "120", "--no-progress"]
     else:
         argv += ["--scenarios", "driving", "randomized", "steps", "--seeds", "0", "1", "2"]
-    evaluate_main(argv)
+    code = evaluate_main(argv)
+    if code:
+        raise SystemExit(code)  # pneumo-env evaluate has printed its one-line error
     return out
 
 

@@ -403,7 +403,7 @@ CLI_CASES = [
     ("sample_efficiency corrupt", _sample_eff, ["{run}"], "learning_curve.csv"),
     ("sample_efficiency partial", _sample_eff, ["{partial_run}"], "not a run config"),
     ("agents.evaluate no folder", _agents_eval,
-     ["--agents", "{missing.yaml}", "--baselines", "--out", OUT], "no such file or folder"),
+     ["--agents", "{missing.yaml}", "--baselines", "--out", OUT], "no trained model at"),
     ("sample_efficiency level", _sample_eff, ["{run}", "--levels", "bogus"], "unknown controller"),
 ]  # fmt: skip
 

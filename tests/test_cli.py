@@ -29,12 +29,14 @@ def test_the_demo_names_its_agents_and_a_missing_one_is_an_error(tmp_path, monke
     pytest.importorskip("stable_baselines3")
     from agents.catalog import shipped_names
     from pneumo_env import demo
+    from pneumo_env.errors import UserError
 
     assert demo.shipped_agents() == [f"agent:{n}" for n in demo.DEMO_AGENTS]
     assert set(demo.DEMO_AGENTS) <= set(shipped_names())
     monkeypatch.setattr(demo, "DEMO_AGENTS", (*demo.DEMO_AGENTS, "no_such_agent"))
-    with pytest.raises(SystemExit, match="agent:no_such_agent: no shipped agent named"):
+    with pytest.raises(UserError, match="agent:no_such_agent: no shipped agent named"):
         demo.run_comparison(tmp_path / "cmp", quick=True)
+    assert not (tmp_path / "cmp").exists()
 
 
 def test_evaluate_is_forwarded_with_its_own_parser(capsys):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import shutil
 from pathlib import Path
 
@@ -70,15 +71,19 @@ def test_normalisation_statistics_and_config_must_agree(sac_run):
         SB3Policy(sac_run)
 
 
-def test_the_cli_turns_a_bad_agent_into_one_line(sac_run, tmp_path):
+def test_the_cli_turns_a_bad_agent_into_one_line(sac_run, tmp_path, capsys):
     from pneumo_env.evaluation.cli import main
 
     _edit_config(sac_run, algo="ppo")
     out = ["--scenarios", "driving", "--duration", "1", "--out", str(tmp_path / "ev")]
-    with pytest.raises(SystemExit, match=r"^pneumo-env evaluate: agent:.*holds a SAC model"):
-        main(["--policies", f"agent:{sac_run}", *out])
-    with pytest.raises(SystemExit, match=r"no shipped agent named 'no_such_agent'"):
-        main(["--policies", "agent:no_such_agent", *out])
+    for spec, message in (
+        (f"agent:{sac_run}", r"agent:.*holds a SAC model but its config says algo='ppo'"),
+        ("agent:no_such_agent", r"no shipped agent named 'no_such_agent'"),
+    ):
+        assert main(["--policies", spec, *out]) == 2
+        err = capsys.readouterr().err.strip()
+        assert len(err.splitlines()) == 1 and re.search(message, err), err
+        assert err.startswith("pneumo-env evaluate: error:") and "Traceback" not in err
     assert not (tmp_path / "ev").exists()  # nothing written for a command that failed
 
 
