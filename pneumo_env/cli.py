@@ -1,5 +1,5 @@
-"""Command line: ``pneumo-env demo`` (the README's main job), ``evaluate``, ``calibrate``,
-``make-logs``."""
+"""Command line: ``pneumo-env demo`` (the README's main job), ``evaluate`` (the benchmark
+suite), ``thesis`` (the thesis's tables on its cycle), ``calibrate``, ``make-logs``."""
 
 from __future__ import annotations
 
@@ -18,12 +18,21 @@ def main(argv: list[str] | None = None) -> int:
         from pneumo_env.evaluation.cli import main as evaluate_main
 
         return evaluate_main(argv[1:])
+    if argv[:1] == ["thesis"]:
+        from pneumo_env.evaluation.thesis_cli import main as thesis_main
+
+        return thesis_main(argv[1:])
     parser = ArgumentParser(prog="pneumo-env", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     sub.add_parser(
         "evaluate",
-        help="score policies on the driving case, step tests and plant "
-        "variants (see pneumo-env evaluate --help)",
+        help="the benchmark suite: policies x reference families x plant sets x seeds, "
+        "scoreboard, Pareto charts, HTML report (see pneumo-env evaluate --help)",
+    )
+    sub.add_parser(
+        "thesis",
+        help="the thesis's Tables 6.1-6.3 and Figures 6.12-6.15 on the shipped 1800 s cycle, "
+        "step tests and plant variants (see pneumo-env thesis --help)",
     )
     demo = sub.add_parser(
         "demo",

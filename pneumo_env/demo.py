@@ -189,7 +189,7 @@ def shipped_agents(names: tuple[str, ...] | None = None) -> list[str]:
 def run_comparison(out: Path, quick: bool = False) -> Path:
     """The controller/agent comparison of the README, via ``pneumo-env evaluate``."""
     from agents import catalog
-    from pneumo_env.evaluation.cli import main as evaluate_main
+    from pneumo_env.evaluation.thesis_cli import main as evaluate_main
 
     for name in DEMO_AGENTS:  # a missing agent stops the demo before any work, in one line
         try:

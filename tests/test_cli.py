@@ -57,7 +57,7 @@ def test_evaluate_scores_a_shipped_agent_next_to_a_controller(tmp_path, monkeypa
     monkeypatch.chdir(tmp_path)
     out = tmp_path / "ev"
     argv = [
-        "evaluate",
+        "thesis",
         "--policies",
         "pid",
         "agent:sac_randomized",

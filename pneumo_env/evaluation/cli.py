@@ -1,12 +1,23 @@
-"""``evaluate``: score policies on the driving case, step tests and plant variants.
+"""``pneumo-env evaluate``: the benchmark suite — policies × references × plant sets × seeds.
 
-Example (the comparison of ``docs/controllers.md``)::
+Examples::
 
-    python -m pneumo_env.evaluation.cli --policies pid fuzzy_i p_feedforward \
-        --scenarios driving steps --out results/evaluation
+    pneumo-env evaluate                                  # every controller, the whole suite
+    pneumo-env evaluate --policies pid fuzzy_i agent:ppo_residual_fuzzy \\
+        --reference driving_smooth chirp --plants nominal harsh --workers 2
+    pneumo-env evaluate --policies pid --reference my_cycle.csv --plants my_plant.yaml \\
+        --seeds 0 1 2 --hold-last
 
-Writes ``table.md`` (all sections), one CSV per section, PNG figures and ``run.json``
-(arguments, seeds, every controller's resolved config, git revision) into ``--out``.
+``--reference``: family names (``pneumo_env.benchmark``) or CSV files (``time_s,reference``);
+``--plants``: plant-set names (``pneumo_env.plant_sets``) or randomisation YAML files;
+``--seeds``: default each family's benchmark TEST seeds (1000-1009); a TRAIN seed warns.
+The policies are scored per seed through the batched vector env
+(:mod:`pneumo_env.evaluation.suite`), the rows aggregated into the scoreboard
+(:mod:`pneumo_env.evaluation.scoreboard`): ``scoreboard.md``, ``report.html``, CSVs, Pareto
+PNGs and ``run.json`` (the command, seeds, every policy's resolved config, the plant version,
+package version and git revision) under ``--out``. The same from Python:
+:func:`pneumo_env.evaluation.suite.run_jobs` and
+:func:`pneumo_env.evaluation.scoreboard.write_report`.
 """
 
 from __future__ import annotations
@@ -16,93 +27,106 @@ import json
 import subprocess
 import sys
 import time
+import warnings
 from pathlib import Path
 from typing import Any
 
-from pneumo_env.cliutil import (
-    ArgumentParser,
-    cli_main,
-    corrupt_file_errors,
-    duration_s,
-    non_negative_int,
-    user_input,
-)
+from pneumo_env.cliutil import ArgumentParser, cli_main, int_at_least, non_negative_int, user_input
 from pneumo_env.errors import UserError
-from pneumo_env.evaluation import plots, scenarios, tables
 from pneumo_env.files import ensure_writable_dir, write_text
 
-DEFAULT_POLICIES = ("pid", "fuzzy_i", "p_feedforward", "gain_scheduled", "resistance_feedforward")
-SCENARIOS = ("driving", "randomized", "steps", "robustness")
+CLASSIC = ("pid", "fuzzy_i", "p_feedforward", "gain_scheduled", "resistance_feedforward")
+"""The default policies: the thesis's controllers and the beyond-the-thesis ones (the oracle is
+too slow for the whole suite; name it explicitly)."""
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from pneumo_env.benchmark import family_names
+    from pneumo_env.plant_sets import PLANT_SETS
+
     p = ArgumentParser(prog="pneumo-env evaluate", description=__doc__.split("\n")[0])
+    p.add_argument("--policies", nargs="+", default=list(CLASSIC),
+                   help="controller names, agent:NAME (shipped) or agent:PATH (run folder); "
+                   f"default {list(CLASSIC)}")  # fmt: skip
     p.add_argument(
-        "--policies",
+        "--reference",
         nargs="+",
-        default=list(DEFAULT_POLICIES),
-        help=f"controller names (baselines.CONTROLLERS), agent:NAME for a shipped trained "
-        f"agent (agents/shipped/NAME) or agent:PATH for a run folder; default {DEFAULT_POLICIES}",
+        default=family_names(),
+        metavar="FAMILY|FILE",
+        help=f"reference families {family_names()} or CSV files; default all",
+    )
+    p.add_argument("--plants", nargs="+", default=list(PLANT_SETS), metavar="NAME|FILE",
+                   help=f"plant sets {list(PLANT_SETS)} or YAML files; default all")  # fmt: skip
+    p.add_argument("--seeds", nargs="+", type=non_negative_int, default=None,
+                   help="episode seeds (default: each family's TEST seeds 1000-1009; a file's: "
+                   "0-9)")  # fmt: skip
+    p.add_argument(
+        "--steps",
+        type=int_at_least(1),
+        default=None,
+        help="PWM periods per episode (default: the family's duration, a file's length)",
     )
     p.add_argument(
-        "--config",
-        action="append",
-        default=[],
-        metavar="NAME=YAML",
-        help="config file for a controller (default: its tuned baselines/configs/<name>.yaml)",
+        "--hold-last",
+        action="store_true",
+        help="a reference file shorter than --steps holds its last value",
+    )
+    p.add_argument("--plant-version", default="v1", help="base plant (v0 or v1)")
+    p.add_argument(
+        "--seeds-per-job",
+        type=int_at_least(1),
+        default=10,
+        help="seeds run together in one batched vector env",
+    )
+    p.add_argument("--workers", type=int_at_least(1), default=1, help="worker processes")
+    p.add_argument("--ray", action="store_true", help="run the jobs as tasks on a local Ray")
+    p.add_argument("--ray-address", default=None, help="Ray cluster address (implies --ray)")
+    p.add_argument(
+        "--candidates",
+        nargs="*",
+        default=None,
+        help="policies compared pairwise against --baselines (default: the agents)",
     )
     p.add_argument(
-        "--scenarios",
-        nargs="+",
-        default=["driving", "steps"],
-        choices=SCENARIOS,
-        help="driving: nominal cycle; randomized: randomised plant per seed; "
-        "steps: step tests; robustness: coil temperature/diode/spread sweep",
+        "--baselines",
+        nargs="*",
+        default=None,
+        help="policies the candidates are compared with (default: the controllers)",
     )
-    p.add_argument(
-        "--duration", type=duration_s, default=1800.0, help="driving-case length [s], 0.02-86400"
-    )
-    p.add_argument(
-        "--seeds",
-        type=non_negative_int,
-        nargs="+",
-        default=[0, 1, 2],
-        help="reset seeds of the randomised runs (the nominal run uses the first)",
-    )
-    p.add_argument(
-        "--robustness-duration",
-        type=duration_s,
-        default=300.0,
-        help="cycle length of each robustness run [s]",
-    )
-    p.add_argument("--out", type=Path, default=Path("results/evaluation"), help="output folder")
-    p.add_argument("--no-plots", action="store_true", help="skip the PNG figures")
-    p.add_argument("--no-progress", action="store_true", help="no tqdm bars")
+    p.add_argument("--out", type=Path, default=Path("results/suite"), help="output folder")
+    p.add_argument("--no-progress", action="store_true", help="no progress lines")
     return p  # fmt: skip
 
 
-def _policies(names: list[str], overrides: list[str]) -> list[Any]:
-    """Controllers by name; ``agent:NAME`` loads a shipped trained agent, ``agent:PATH`` one
-    from a run folder. An agent that cannot be loaded ends the command with one line."""
-    # The application layer resolves names: the library (pneumo_env) never imports these.
-    from agents.policy import load_agent
-    from baselines import make_policy
+def reference_spec(item: str) -> str:
+    """A family name as it is, anything else (a CSV path) as ``file:PATH``.
 
-    paths = {}
-    for item in overrides:
-        name, sep, path = item.partition("=")
-        if not sep:
-            raise UserError(f"--config {item!r}: expected NAME=YAML")
-        paths[name] = path
-    out = []
-    for n in names:
-        if n.startswith("agent:"):
-            with user_input(f"--policies {n}", corrupt_file_errors()):
-                out.append(load_agent(n.removeprefix("agent:")))
-        else:
-            with user_input(f"--policies {n}"):
-                out.append(make_policy(n, paths.get(n)))
-    return out
+    Raises:
+        UserError: neither a family nor an existing file.
+    """
+    from pneumo_env.benchmark import family_names
+
+    if item in family_names():
+        return item
+    path = Path(item.removeprefix("file:"))
+    if not path.is_file():
+        raise UserError(
+            f"--reference {item}: neither a reference family {family_names()} nor a CSV file"
+        )
+    return f"file:{path}"
+
+
+def plant_spec(item: str) -> str:
+    """A plant-set name or an existing YAML file (checked now, before any work).
+
+    Raises:
+        UserError: unknown name, missing or invalid file.
+    """
+    from pneumo_env.randomization import make_randomization
+
+    with user_input(f"--plants {item}"):
+        make_randomization(item)
+    return item
 
 
 def _git_revision() -> str:
@@ -114,79 +138,90 @@ def _git_revision() -> str:
         return "unknown"
 
 
+def _describe(policies: list[str]) -> dict[str, Any]:
+    """Every policy's resolved config (raises a UserError for a name that does not resolve)."""
+    from pneumo_env.policies import make_policy
+
+    out = {}
+    for name in policies:
+        with user_input(f"--policies {name}", (FileNotFoundError, ImportError, OSError)):
+            policy = make_policy(name)
+        out[name] = policy.describe() if hasattr(policy, "describe") else {"policy": name}
+    return out
+
+
 @cli_main("pneumo-env evaluate")
 def main(argv: list[str] | None = None) -> int:
+    from importlib.metadata import PackageNotFoundError, version
+
+    from pneumo_env.benchmark import split_of
+    from pneumo_env.evaluation.scoreboard import write_report
+    from pneumo_env.evaluation.suite import Job, run_jobs, suite_jobs
+    from pneumo_env.params import PLANT_VERSIONS
+
     args = build_parser().parse_args(argv)
-    policies = _policies(args.policies, args.config)  # bad names fail before any folder is made
+    if args.plant_version not in PLANT_VERSIONS:
+        raise UserError(f"--plant-version {args.plant_version!r}: one of {list(PLANT_VERSIONS)}")
+    refs = [reference_spec(r) for r in args.reference]
+    plants = [plant_spec(p) for p in args.plants]
+    described = _describe(args.policies)  # bad names fail before any folder is made
     out: Path = ensure_writable_dir(args.out, "--out folder")
-    progress = not args.no_progress
-    sections: list[str] = []
-    keys = tuple(k for k, _ in tables.CYCLE_COLUMNS)
+    jobs: list[Job] = []
+    for ref in refs:
+        if ref.startswith("file:"):
+            seeds = list(args.seeds) if args.seeds is not None else list(range(10))
+        else:
+            seeds = list(args.seeds) if args.seeds is not None else None
+            for s in seeds or []:
+                if split_of(ref, s) == "train":
+                    warnings.warn(
+                        f"seed {s} is a TRAIN seed of {ref}: scores on it are not held out",
+                        stacklevel=1,
+                    )
+        jobs += suite_jobs(args.policies, [ref], plants, seeds, seeds_per_job=args.seeds_per_job,
+                           steps=args.steps, plant_version=args.plant_version,
+                           hold_last=args.hold_last)  # fmt: skip
     started = time.time()
 
-    def cycle_section(title: str, stem: str, rows: list[dict[str, Any]], trs: dict) -> None:
-        agg = tables.aggregate(rows, keys)
-        tables.write_csv(rows, out / f"{stem}.csv")
-        sections.append(f"## {title}\n\n" + tables.markdown_table(agg, tables.CYCLE_COLUMNS))
-        if not args.no_plots:
-            plots.plot_cycle({k: v[0] for k, v in trs.items()}, out / f"{stem}_cycle.png", title)
-            plots.plot_openings(agg, out / f"{stem}_openings.png")
+    def progress(done: int, total: int, job: Job) -> None:
+        if not args.no_progress:
+            print(f"[{done}/{total}] {job.label} ({time.time() - started:.0f} s)", flush=True)
 
-    if "driving" in args.scenarios:
-        rows, trs = scenarios.driving_case(
-            policies, seeds=(args.seeds[0],), duration_s=args.duration, progress=progress
-        )
-        cycle_section(f"Driving case, nominal plant, {args.duration:g} s, seed {args.seeds[0]}",
-                      "driving_nominal", rows, trs)  # fmt: skip
-        sections.append(
-            "Thesis (Tables 6.1-6.3, its measured cycle):\n\n"
-            + tables.markdown_table(list(tables.THESIS_ROWS), tables.CYCLE_COLUMNS)
-        )
-    if "randomized" in args.scenarios:
-        rows, trs = scenarios.driving_case(
-            policies,
-            seeds=tuple(args.seeds),
-            randomized=True,
-            duration_s=args.duration,
-            progress=progress,
-        )
-        cycle_section(f"Driving case, randomised plant, {args.duration:g} s, seeds {args.seeds}"
-                      " (mean ± std)", "driving_randomized", rows, trs)  # fmt: skip
-    if "steps" in args.scenarios:
-        rows, trs = scenarios.step_tests(policies)
-        tables.write_csv(rows, out / "steps.csv")
-        agg = tables.aggregate(rows, tuple(k for k, _ in tables.STEP_COLUMNS))
-        sections.append(
-            "## Step tests (mean over steps; settling band 2 % stroke)\n\n"
-            + tables.markdown_table(agg, tables.STEP_COLUMNS)
-        )
-        if not args.no_plots:
-            plots.plot_steps(trs, out / "steps.png")
-    if "robustness" in args.scenarios:
-        rows = scenarios.robustness(policies, duration_s=args.robustness_duration)
-        tables.write_csv(rows, out / "robustness.csv")
-        cols = (
-            ("variant", "variant"),
-            ("policy", "policy"),
-            ("mean_rel_error_pct", "mean rel. error [%]"),
-            ("openings_total", "openings"),
-        )
-        sections.append(f"## Robustness ({args.robustness_duration:g} s of the cycle)\n\n"
-                        + tables.markdown_table(rows, cols, first="factor"))  # fmt: skip
-        if not args.no_plots:
-            plots.plot_robustness(rows, out / "robustness.png")
+    with user_input("evaluate"):
+        if args.ray or args.ray_address is not None:
+            from pneumo_env.evaluation.ray_backend import run_jobs_ray
 
-    command = "python -m pneumo_env.evaluation.cli " + " ".join(
-        argv if argv is not None else sys.argv[1:]
-    )
-    text = "# Evaluation\n\n`" + command + "`\n\n" + "\n".join(sections)
-    write_text(out / "table.md", text)
-    record = {"argv": list(argv if argv is not None else sys.argv[1:]), "command": command,
-              "seeds": args.seeds, "git_revision": _git_revision(),
-              "policies": [p.describe() for p in policies],
-              "wall_time_s": time.time() - started}  # fmt: skip
+            rows = run_jobs_ray(jobs, address=args.ray_address, progress=progress)
+        else:
+            rows = run_jobs(jobs, workers=args.workers, progress=progress)
+    agents = [p for p in args.policies if p.startswith("agent:")]
+    candidates = args.candidates if args.candidates is not None else agents
+    baselines = args.baselines if args.baselines is not None else [
+        p for p in args.policies if p not in candidates
+    ]  # fmt: skip
+    command = "pneumo-env evaluate " + " ".join(argv if argv is not None else sys.argv[1:])
+    try:
+        package_version = version("pneumo-env")
+    except PackageNotFoundError:  # pragma: no cover - a bare checkout on sys.path
+        package_version = "unknown"
+    meta = (f"`{command}` — {len(rows)} episodes, {sum(r['steps'] for r in rows):,} PWM "
+            f"periods, plant {args.plant_version}, {time.time() - started:.0f} s wall")  # fmt: skip
+    paths = write_report(rows, out, candidates=candidates, baselines=baselines, meta=meta)
+    record = {
+        "command": command,
+        "argv": list(argv if argv is not None else sys.argv[1:]),
+        "references": refs,
+        "plant_sets": plants,
+        "seeds": sorted({r["seed"] for r in rows}),
+        "plant_version": args.plant_version,
+        "package_version": package_version,
+        "git_revision": _git_revision(),
+        "policies": described,
+        "wall_time_s": round(time.time() - started, 1),
+        "cpu_s": round(sum(r["cpu_s_per_seed"] for r in rows), 1),
+    }
     write_text(out / "run.json", json.dumps(record, indent=2, default=str))
-    print(text)
+    print(f"scoreboard: {paths['markdown']}  report: {paths['html']}")
     return 0
 
 

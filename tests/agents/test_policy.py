@@ -72,7 +72,7 @@ def test_normalisation_statistics_and_config_must_agree(sac_run):
 
 
 def test_the_cli_turns_a_bad_agent_into_one_line(sac_run, tmp_path, capsys):
-    from pneumo_env.evaluation.cli import main
+    from pneumo_env.evaluation.thesis_cli import main
 
     _edit_config(sac_run, algo="ppo")
     out = ["--scenarios", "driving", "--duration", "1", "--out", str(tmp_path / "ev")]
@@ -83,7 +83,7 @@ def test_the_cli_turns_a_bad_agent_into_one_line(sac_run, tmp_path, capsys):
         assert main(["--policies", spec, *out]) == 2
         err = capsys.readouterr().err.strip()
         assert len(err.splitlines()) == 1 and re.search(message, err), err
-        assert err.startswith("pneumo-env evaluate: error:") and "Traceback" not in err
+        assert err.startswith("pneumo-env thesis: error:") and "Traceback" not in err
     assert not (tmp_path / "ev").exists()  # nothing written for a command that failed
 
 

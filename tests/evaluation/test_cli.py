@@ -8,9 +8,9 @@ from pathlib import Path
 import numpy as np
 
 from baselines import make_policy
-from pneumo_env.evaluation.cli import main
 from pneumo_env.evaluation.plots import zoom_windows
 from pneumo_env.evaluation.runner import run_episode
+from pneumo_env.evaluation.thesis_cli import main
 
 
 def test_cli_writes_table_and_pngs(tmp_path: Path) -> None:

@@ -15,7 +15,12 @@ import pneumo_env
 
 PACKAGE = Path(pneumo_env.__file__).parent
 UPPER = ("agents", "baselines")
-CLI = {PACKAGE / "cli.py", PACKAGE / "evaluation" / "cli.py", PACKAGE / "policies.py"}
+CLI = {
+    PACKAGE / "cli.py",
+    PACKAGE / "evaluation" / "cli.py",
+    PACKAGE / "evaluation" / "thesis_cli.py",
+    PACKAGE / "policies.py",
+}
 
 
 def _upper_imports(tree: ast.AST) -> list[tuple[ast.AST, str]]:
