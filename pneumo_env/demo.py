@@ -4,9 +4,10 @@
    the chapter-5 properties measured on the nominal plant (``properties.md``) and the plant
    parameters used (``config.yaml``).
 2. The comparison: every thesis controller and the shipped trained agents of
-   :data:`DEMO_AGENTS` (PPO, SAC, the best residual agent) on the 1800 s driving case, nominal
-   and randomised (seeds 0-2), and the step tests, through ``pneumo-env evaluate``
-   (``comparison/table.md``, CSVs, PNG plots, ``run.json``).
+   :data:`DEMO_AGENTS` on a slice of the benchmark suite (:data:`DEMO_SUITE`: both driving
+   families, the nominal and the default-randomised plant, three TEST seeds each) through
+   ``pneumo-env evaluate`` (``comparison/scoreboard.md``, ``report.html``, Pareto PNGs,
+   CSVs, ``run.json``). The whole suite: ``pneumo-env evaluate`` with no arguments.
 """
 
 from __future__ import annotations
@@ -186,22 +187,35 @@ def shipped_agents(names: tuple[str, ...] | None = None) -> list[str]:
     return [f"agent:{n}" for n in (DEMO_AGENTS if names is None else names)]
 
 
+DEMO_SUITE = {
+    "reference": ("driving_thesis", "driving_smooth"),
+    "plants": ("nominal", "default"),
+    "seeds": (1000, 1001, 1002),
+}
+"""The slice of the suite the demo runs (600 s episodes; ``--quick``: 60 s, one seed)."""
+
+
 def run_comparison(out: Path, quick: bool = False) -> Path:
     """The controller/agent comparison of the README, via ``pneumo-env evaluate``."""
     from agents import catalog
-    from pneumo_env.evaluation.thesis_cli import main as evaluate_main
+    from pneumo_env.evaluation.cli import main as evaluate_main
 
     for name in DEMO_AGENTS:  # a missing agent stops the demo before any work, in one line
         try:
             catalog.folder(name)
         except (ValueError, FileNotFoundError) as err:
             raise UserError(f"demo agent agent:{name}: {err}") from None
-    policies = list(COMPARISON_POLICIES) + shipped_agents()
-    argv = ["--policies", *policies, "--out", str(out)]
+    seeds = DEMO_SUITE["seeds"][:1] if quick else DEMO_SUITE["seeds"]
+    argv = [
+        "--policies", *COMPARISON_POLICIES, *shipped_agents(),
+        "--reference", *DEMO_SUITE["reference"],
+        "--plants", *DEMO_SUITE["plants"],
+        "--seeds", *map(str, seeds),
+        "--workers", "2",
+        "--out", str(out),
+    ]  # fmt: skip
     if quick:
-        argv += ["--scenarios", "driving", "--duration", "120", "--no-progress"]
-    else:
-        argv += ["--scenarios", "driving", "randomized", "steps", "--seeds", "0", "1", "2"]
+        argv += ["--steps", "3000", "--workers", "1", "--no-progress"]
     code = evaluate_main(argv)
     if code:
         raise SystemExit(code)  # pneumo-env evaluate has printed its one-line error
@@ -231,5 +245,6 @@ def run(out: Path, quick: bool = False) -> Path:
     write_text(out / "properties.md", text)
     print(text)
     comparison = run_comparison(out / "comparison", quick=quick)
-    print(f"Comparison table: {comparison / 'table.md'}; plots: {comparison}/*.png")
+    print(f"Comparison: {comparison / 'scoreboard.md'}, {comparison / 'report.html'}")
+    print(f"Demo wall time: {time.perf_counter() - t0:.0f} s")
     return out

@@ -13,15 +13,12 @@ def test_demo_quick_writes_plot_properties_and_comparison(tmp_path, monkeypatch)
     assert (demo / "fig5_6_fill_then_vent.png").stat().st_size > 10_000
     props = (demo / "properties.md").read_text()
     assert "before the piston moves" in props
-    table = (demo / "comparison" / "table.md").read_text()
-    for name in ("pid", "fuzzy_i", "p_feedforward"):
+    table = (demo / "comparison" / "scoreboard.md").read_text()
+    from pneumo_env.demo import COMPARISON_POLICIES, DEMO_AGENTS
+
+    for name in (*COMPARISON_POLICIES, *(f"agent:{n}" for n in DEMO_AGENTS)):
         assert f"| {name} |" in table
-    for row in (
-        "| PPO (ppo_randomized) |",
-        "| SAC (sac_randomized) |",
-        "| PPO (ppo_residual_fuzzy_mix_accurate) on fuzzy_i |",
-    ):
-        assert row in table
+    assert (demo / "comparison" / "report.html").stat().st_size > 10_000
 
 
 def test_the_demo_names_its_agents_and_a_missing_one_is_an_error(tmp_path, monkeypatch):

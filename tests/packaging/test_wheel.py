@@ -136,7 +136,7 @@ def _checkout_env() -> dict[str, str]:
 def _rows(path: Path) -> list[dict[str, str]]:
     rows = list(csv.DictReader(path.open()))
     for r in rows:
-        r.pop("wall_time_s")
+        r.pop("cpu_s_per_seed")  # timing, the only column that may differ
     return rows
 
 
@@ -149,18 +149,12 @@ def test_the_installed_demo_quick_equals_the_checkouts(built):
     inside.mkdir()
     cmd = [sys.executable, "-m", "pneumo_env.cli", "demo", "--quick", "--out", "here"]
     _run(cmd, inside, _checkout_env())
-    got = _rows(outside / "installed/comparison/driving_nominal.csv")
-    want = _rows(inside / "here/comparison/driving_nominal.csv")
-    assert [r["policy"] for r in got] == [
-        "pid",
-        "fuzzy_i",
-        "p_feedforward",
-        "gain_scheduled",
-        "resistance_feedforward",
-        "PPO (ppo_randomized)",
-        "SAC (sac_randomized)",
-        "PPO (ppo_residual_fuzzy_mix_accurate) on fuzzy_i",
-    ]
+    got = _rows(outside / "installed/comparison/rows.csv")
+    want = _rows(inside / "here/comparison/rows.csv")
+    from pneumo_env.demo import COMPARISON_POLICIES, DEMO_AGENTS
+
+    expected = [*COMPARISON_POLICIES, *(f"agent:{n}" for n in DEMO_AGENTS)]
+    assert list(dict.fromkeys(r["policy"] for r in got)) == expected
     assert got == want
     table = [
         [line for line in (d / "properties.md").read_text().splitlines() if line.startswith("|")]
