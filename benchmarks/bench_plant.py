@@ -1,7 +1,9 @@
 """Plant speed benchmark: PWM periods per second for one plant on one core.
 
 Not a test (no test may depend on wall-clock speed). Run with ``make bench`` or
-``python benchmarks/bench_plant.py``; the figures in the README come from it.
+``python benchmarks/bench_plant.py``; the figures in the README come from it. Times are
+process CPU time (``time.process_time``), best of ``--repeats``, so that other load on a
+shared machine inflates them less than wall time would.
 
 Workloads, all at the default solver settings, starting from rest:
 * random: the harsh random duty sequence of the accuracy tests (both valves,
@@ -66,9 +68,9 @@ def best_of(fn, repeats):
     best = np.inf
     out = None
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         out = fn()
-        best = min(best, time.perf_counter() - t0)
+        best = min(best, time.process_time() - t0)
     return best, out
 
 
@@ -98,16 +100,16 @@ def main() -> None:
     y = rest_state(params)
     c = np.zeros(2, dtype=np.int64)
     reference_period(y, p, 0.0, 0.0, 1e-6, c)
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     for ds, de in duties[:n_ref]:
         reference_period(y, p, ds, de, 1e-6, c)
-    t_ref = (time.perf_counter() - t0) / n_ref
+    t_ref = (time.process_time() - t0) / n_ref
 
     plant = Plant(params)
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     for ds, de in duties[:2000]:
         plant.step(ds, de)
-    t_py = (time.perf_counter() - t0) / 2000
+    t_py = (time.process_time() - t0) / 2000
 
     per_rand = t_rand / args.periods
     print(f"# pneumo-env plant benchmark (one core, default solver {params.solver})")
