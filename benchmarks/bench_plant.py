@@ -105,11 +105,16 @@ def main() -> None:
         reference_period(y, p, ds, de, 1e-6, c)
     t_ref = (time.process_time() - t0) / n_ref
 
-    plant = Plant(params)
-    t0 = time.process_time()
-    for ds, de in duties[:2000]:
-        plant.step(ds, de)
-    t_py = (time.process_time() - t0) / 2000
+    def run_plant(seq):
+        plant = Plant(params)
+        for ds, de in seq:
+            plant.step(ds, de)
+
+    n_py = 2000
+    t_py, _ = best_of(lambda: run_plant(duties[:n_py]), args.repeats)
+    t_py /= n_py
+    t_py_idle, _ = best_of(lambda: run_plant(idle[:n_py]), args.repeats)
+    t_py_idle /= n_py
 
     per_rand = t_rand / args.periods
     print(f"# pneumo-env plant benchmark (one core, default solver {params.solver})")
@@ -132,8 +137,12 @@ def main() -> None:
         f"{0.02 / 1e-6:.0f} |"
     )
     print(f"| `Plant.step` from Python, random duties | {1 / t_py:,.0f} | {t_py * 1e6:.1f} | |")
+    print(
+        f"| `Plant.step` from Python, idle (call overhead) | {1 / t_py_idle:,.0f} | "
+        f"{t_py_idle * 1e6:.2f} | |"
+    )
     print()
-    print(f"1800 s driving-type case: {t_track:.2f} s wall ({n_sup} + {n_exh} openings)")
+    print(f"1800 s driving-type case: {t_track:.2f} s CPU ({n_sup} + {n_exh} openings)")
     print(f"speed ratio fast / reference on random duties: {t_ref / per_rand:,.0f}x")
 
 
