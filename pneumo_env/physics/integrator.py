@@ -14,7 +14,7 @@ How a period is integrated
   |v| < Δv (where friction steps from F_s to F(v)), piston impact on a stop, the coil
   current reaching zero behind a diode or clamp, and an armed plunger crossing its
   open threshold (so that the opening count never misses a short lift). The step is
-  cut at the event.
+  cut at the event. Each guard has its own slot, named in ``layout`` (``G_*``).
 * Impacts are plastic: the plunger or piston stops on the stop (no bounce).
 * Exact quiet path: while both plungers are seated and the piston is held
   (isothermal model), nothing moves but the two coil currents, whose solution
@@ -37,26 +37,12 @@ from numba import njit
 
 from pneumo_env.physics import layout as L
 from pneumo_env.physics.cylinder import external_force
-from pneumo_env.physics.rhs import (
-    FLYING,
-    M_BAND,
-    M_BLOCK_EXH,
-    M_BLOCK_SUP,
-    M_EXH,
-    M_PISTON_DIR,
-    M_PISTON_HELD,
-    M_SUP,
-    N_MODES,
-    SEATED,
-    determine_modes,
-    port_pressure_difference,
-    rhs,
-)
+from pneumo_env.physics.rhs import determine_modes, port_pressure_difference, rhs
 from pneumo_env.physics.valve import plunger_net_force
 
-N_GUARDS = 12
-INACTIVE = 1e300
-N_TRACE_COLS = 1 + L.N_STATE + 2  # t, state, coil voltages
+N_GUARDS = L.N_GUARDS
+INACTIVE = L.INACTIVE
+N_TRACE_COLS = L.N_TRACE_COLS  # t, state, coil voltages
 EVENT_TIME_TOL = 1e-8  # s, bracket width at which event location stops
 MAX_EVENT_ITER = 8
 MAX_SUBSTEPS = 200_000  # per period; guards against a Zeno loop
@@ -84,58 +70,68 @@ def rk4(y, p, v_sup, v_exh, modes, h, out, k1, k2, k3, k4, tmp):
         out[j] = y[j] + h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
 
 
-@njit(cache=True, error_model="numpy")
-def _valve_guards(y, p, k, mode, g):
-    """Guards of valve k in slots 2k, 2k+1: positive while the mode lasts."""
-    base = k * L.NV
-    off = k * 3
-    if mode == FLYING:
-        g[2 * k] = y[off + 1]  # seat
-        g[2 * k + 1] = p[base + L.VP_X_MAX] - y[off + 1]  # full lift
-        # An armed plunger crossing the open threshold: located, so that a short lift
-        # peaking between two step ends is still counted.
-        armed = y[L.ARMED_SUP + k] > 0.5
-        g[10 + k] = p[base + L.VP_OPEN_THRESHOLD] - y[off + 1] if armed else INACTIVE
-        return
-    g[10 + k] = INACTIVE
-    dp = port_pressure_difference(y, p, k)
-    f = plunger_net_force(p, base, y[off], y[off + 1], 0.0, dp)
-    g[2 * k] = -f if mode == SEATED else f  # lift-off / release
-    g[2 * k + 1] = INACTIVE
+@njit(cache=True, error_model="numpy", inline="always")
+def _valve_guards(y, p, k, on, modes, g):
+    """Guards of valve k (the layout.G_* slots indexed by k): positive while its modes last.
+
+    Written branch-free (every guard computed, then selected by mode) and inlined:
+    a branchy version, or one called out of line, leaves numba's atomic array
+    reference counting in the substep loop, which made the whole plant ~40 % slower
+    (``benchmarks/bench_plant.py``). Same for :func:`_piston_guards`.
+    """
+    base = L.VALVE_BLOCK[k]
+    current = y[L.VALVE_CURRENT[k]]
+    lift = y[L.VALVE_LIFT[k]]
+    armed = y[L.VALVE_ARMED[k]] > 0.5
+    x_max = p[base + L.VP_X_MAX]
+    x_open = p[base + L.VP_OPEN_THRESHOLD]
+    blocks = p[base + L.VP_OFF_BLOCKS] > 0.5
+    mode = modes[L.VALVE_MODE[k]]
+    unblocked = modes[L.VALVE_BLOCKED[k]] == 0
+    flying = mode == L.FLYING
+    g[L.G_SEAT[k]] = lift if flying else INACTIVE
+    g[L.G_FULL_LIFT[k]] = x_max - lift if flying else INACTIVE
+    # An armed plunger crossing the open threshold: located, so that a short lift
+    # peaking between two step ends is still counted.
+    g[L.G_OPEN_THRESHOLD[k]] = x_open - lift if (flying & armed) else INACTIVE
+    f = plunger_net_force(p, base, current, lift, 0.0, port_pressure_difference(y, p, k))
+    g[L.G_LIFT_OFF[k]] = -f if mode == L.SEATED else INACTIVE
+    g[L.G_RELEASE[k]] = f if mode == L.OPEN else INACTIVE
+    g[L.G_COIL_ZERO[k]] = current if ((not on) & blocks & unblocked) else INACTIVE
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _piston_guards(y, p, modes, g):
+    """Guards of the piston: break-away while held; stops, reversal, band exit while sliding."""
+    x = y[L.X_CYL]
+    v = y[L.V_CYL]
+    x_max = p[L.PC_X_CYL_MAX]
+    f_s = p[L.PC_F_STATIC]
+    band = p[L.PC_DV_KARNOPP]
+    held = modes[L.M_PISTON_HELD] == 1
+    direction = modes[L.M_PISTON_DIR]
+    in_band = modes[L.M_BAND] == 1
+    f_ext = external_force(p, x, y[L.P_CYL])
+    if x <= 0.0:
+        breakaway = f_s - f_ext
+    elif x >= x_max:
+        breakaway = f_s + f_ext
+    else:
+        breakaway = f_s - abs(f_ext)
+    g[L.G_PISTON_BREAKAWAY] = breakaway if held else INACTIVE
+    g[L.G_PISTON_LOW_STOP] = INACTIVE if held else x
+    g[L.G_PISTON_HIGH_STOP] = INACTIVE if held else x_max - x
+    g[L.G_PISTON_REVERSAL] = INACTIVE if held else v * direction
+    # Leaving the Karnopp band (friction steps from F_s to F_c + b·Δv), located too.
+    g[L.G_KARNOPP_EXIT] = band - abs(v) if (in_band & (not held)) else INACTIVE
 
 
 @njit(cache=True, error_model="numpy")
 def guards(y, p, on_sup, on_exh, modes, g):
-    """All guard values for the modes frozen at the start of a substep."""
-    _valve_guards(y, p, 0, modes[M_SUP], g)
-    _valve_guards(y, p, 1, modes[M_EXH], g)
-    x = y[L.X_CYL]
-    if modes[M_PISTON_HELD] == 1:
-        f_ext = external_force(p, x, y[L.P_CYL])
-        f_s = p[L.PC_F_STATIC]
-        if x <= 0.0:
-            g[4] = f_s - f_ext
-        elif x >= p[L.PC_X_CYL_MAX]:
-            g[4] = f_s + f_ext
-        else:
-            g[4] = f_s - abs(f_ext)
-        g[5] = INACTIVE
-        g[6] = INACTIVE
-        g[9] = INACTIVE
-    else:
-        g[4] = x
-        g[5] = p[L.PC_X_CYL_MAX] - x
-        g[6] = y[L.V_CYL] * modes[M_PISTON_DIR]
-        # Leaving the Karnopp band (friction steps from F_s to F_c + b·Δv), located too.
-        band = p[L.PC_DV_KARNOPP]
-        g[9] = band - abs(y[L.V_CYL]) if modes[M_BAND] == 1 else INACTIVE
-    g[7] = (
-        y[L.I_SUP]
-        if (not on_sup and p[L.VP_OFF_BLOCKS] > 0.5 and modes[M_BLOCK_SUP] == 0)
-        else INACTIVE
-    )
-    blocks_exh = p[L.NV + L.VP_OFF_BLOCKS] > 0.5
-    g[8] = y[L.I_EXH] if (not on_exh and blocks_exh and modes[M_BLOCK_EXH] == 0) else INACTIVE
+    """All guard values (layout.G_*) for the modes frozen at the start of a substep."""
+    _valve_guards(y, p, L.SUPPLY, on_sup, modes, g)
+    _valve_guards(y, p, L.EXHAUST, on_exh, modes, g)
+    _piston_guards(y, p, modes, g)
 
 
 @njit(cache=True, error_model="numpy")
@@ -194,37 +190,37 @@ def event_step(y, p, on_sup, on_exh, v_sup, v_exh, modes, h, out, ws, g0, g1):
     return hi  # ``out`` was last written at ``hi``
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _project_valve(y, p, k, mode, counts):
     """Plastic impact on a stop, re-arming on the seat and opening count for valve k."""
-    off = k * 3
-    x_max = p[k * L.NV + L.VP_X_MAX]
-    if mode == FLYING:
-        if y[off + 1] < 0.0:
-            y[off + 1] = 0.0
-            y[off + 2] = 0.0
-        elif y[off + 1] > x_max:
-            y[off + 1] = x_max
-            y[off + 2] = 0.0
-    armed = L.ARMED_SUP + k
-    if y[off + 1] <= 0.0:
+    base = L.VALVE_BLOCK[k]
+    x_slot = L.VALVE_LIFT[k]
+    x_max = p[base + L.VP_X_MAX]
+    if mode == L.FLYING:
+        if y[x_slot] < 0.0:
+            y[x_slot] = 0.0
+            y[L.VALVE_VELOCITY[k]] = 0.0
+        elif y[x_slot] > x_max:
+            y[x_slot] = x_max
+            y[L.VALVE_VELOCITY[k]] = 0.0
+    armed = L.VALVE_ARMED[k]
+    if y[x_slot] <= 0.0:
         y[armed] = 1.0
-    elif y[armed] > 0.5 and y[off + 1] >= p[k * L.NV + L.VP_OPEN_THRESHOLD]:
+    elif y[armed] > 0.5 and y[x_slot] >= p[base + L.VP_OPEN_THRESHOLD]:
         y[armed] = 0.0
         counts[k] += 1
+    # Current held at zero by the diode / clamp (it cannot reverse).
+    i_slot = L.VALVE_CURRENT[k]
+    if y[i_slot] < 0.0 and p[base + L.VP_OFF_BLOCKS] > 0.5:
+        y[i_slot] = 0.0
 
 
 @njit(cache=True, error_model="numpy")
 def project(y, p, modes, counts):
     """Apply the mode transitions that the accepted substep ended on."""
-    _project_valve(y, p, 0, modes[M_SUP], counts)
-    _project_valve(y, p, 1, modes[M_EXH], counts)
-    # Current held at zero by the diode / clamp (it cannot reverse).
-    if y[L.I_SUP] < 0.0 and p[L.VP_OFF_BLOCKS] > 0.5:
-        y[L.I_SUP] = 0.0
-    if y[L.I_EXH] < 0.0 and p[L.NV + L.VP_OFF_BLOCKS] > 0.5:
-        y[L.I_EXH] = 0.0
-    if modes[M_PISTON_HELD] == 1:
+    _project_valve(y, p, L.SUPPLY, modes[L.M_SUP], counts)
+    _project_valve(y, p, L.EXHAUST, modes[L.M_EXH], counts)
+    if modes[L.M_PISTON_HELD] == 1:
         return
     x = y[L.X_CYL]
     x_max = p[L.PC_X_CYL_MAX]
@@ -234,7 +230,7 @@ def project(y, p, modes, counts):
     elif x > x_max:
         y[L.X_CYL] = x_max
         y[L.V_CYL] = 0.0
-    elif y[L.V_CYL] * modes[M_PISTON_DIR] < 0.0:
+    elif y[L.V_CYL] * modes[L.M_PISTON_DIR] < 0.0:
         y[L.V_CYL] = 0.0  # velocity through zero: stick or reverse, decided next substep
     elif abs(y[L.V_CYL]) < p[L.PC_DV_KARNOPP]:
         # Karnopp band of (2.24): a slow piston whose |F_e| < F_s sticks.
@@ -258,7 +254,7 @@ def _time_to_lift(p, k, y, volt):
 
     Seated, F_net = K·i²/x_0² + F_prs − F_pld, so lift-off is i = x_0·√((F_pld − F_prs)/K).
     """
-    base = k * L.NV
+    base = L.VALVE_BLOCK[k]
     r = p[base + L.VP_R_COIL]
     ind = p[base + L.VP_L0]
     need = p[base + L.VP_F_PRELOAD] - p[base + L.VP_A_ORIFICE] * port_pressure_difference(y, p, k)
@@ -266,12 +262,27 @@ def _time_to_lift(p, k, y, volt):
         return 0.0
     i_lift = p[base + L.VP_X0] * math.sqrt(need / p[base + L.VP_K_MAG])
     i_inf = volt / r
-    i0 = y[k * 3]
+    i0 = y[L.VALVE_CURRENT[k]]
     if i0 >= i_lift:
         return 0.0
     if i_inf <= i_lift:
         return math.inf
     return ind / r * math.log((i_inf - i0) / (i_inf - i_lift))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _quiet_coil(y, p, k, volt, dt):
+    """Valve k's seated coil current advanced exactly by dt."""
+    base = L.VALVE_BLOCK[k]
+    i_slot = L.VALVE_CURRENT[k]
+    y[i_slot] = _coil_exact(
+        y[i_slot],
+        volt,
+        p[base + L.VP_R_COIL],
+        p[base + L.VP_L0],
+        p[base + L.VP_OFF_BLOCKS] > 0.5,
+        dt,
+    )
 
 
 @njit(cache=True, error_model="numpy")
@@ -281,25 +292,20 @@ def quiet_advance(y, p, v_sup, v_exh, dt_max):
     Returns the time advanced: ``dt_max`` or, earlier, the first lift-off instant.
     """
     dt = dt_max
-    t_lift_sup = _time_to_lift(p, 0, y, v_sup)
-    t_lift_exh = _time_to_lift(p, 1, y, v_exh)
+    t_lift_sup = _time_to_lift(p, L.SUPPLY, y, v_sup)
+    t_lift_exh = _time_to_lift(p, L.EXHAUST, y, v_exh)
     if t_lift_sup < dt:
         dt = t_lift_sup
     if t_lift_exh < dt:
         dt = t_lift_exh
-    y[L.I_SUP] = _coil_exact(
-        y[L.I_SUP], v_sup, p[L.VP_R_COIL], p[L.VP_L0], p[L.VP_OFF_BLOCKS] > 0.5, dt
-    )
-    e = L.NV
-    y[L.I_EXH] = _coil_exact(
-        y[L.I_EXH], v_exh, p[e + L.VP_R_COIL], p[e + L.VP_L0], p[e + L.VP_OFF_BLOCKS] > 0.5, dt
-    )
+    _quiet_coil(y, p, L.SUPPLY, v_sup, dt)
+    _quiet_coil(y, p, L.EXHAUST, v_exh, dt)
     return dt
 
 
 @njit(cache=True, error_model="numpy")
 def _is_quiet(y, p, modes):
-    if modes[M_SUP] != SEATED or modes[M_EXH] != SEATED or modes[M_PISTON_HELD] != 1:
+    if modes[L.M_SUP] != L.SEATED or modes[L.M_EXH] != L.SEATED or modes[L.M_PISTON_HELD] != 1:
         return False
     if y[L.X_SUP] != 0.0 or y[L.X_EXH] != 0.0:
         return False
@@ -311,12 +317,19 @@ def _record(trace, ntrace, t, y, v_sup, v_exh):
     n = ntrace[0]
     if n >= trace.shape[0]:
         return
-    trace[n, 0] = t
+    trace[n, L.TRACE_TIME] = t
     for j in range(L.N_STATE):
-        trace[n, 1 + j] = y[j]
-    trace[n, 1 + L.N_STATE] = v_sup
-    trace[n, 2 + L.N_STATE] = v_exh
+        trace[n, L.TRACE_STATE + j] = y[j]
+    trace[n, L.TRACE_VOLTAGE[L.SUPPLY]] = v_sup
+    trace[n, L.TRACE_VOLTAGE[L.EXHAUST]] = v_exh
     ntrace[0] = n + 1
+
+
+@njit(cache=True, error_model="numpy")
+def coil_voltage(p, k, on):
+    """Valve k's coil voltage in the PWM on-phase (``on``) or off-phase, (2.28a) and 5.7."""
+    base = L.VALVE_BLOCK[k]
+    return p[base + L.VP_V_ON] if on else p[base + L.VP_V_OFF]
 
 
 @njit(cache=True, error_model="numpy")
@@ -325,8 +338,8 @@ def advance_segment(y, p, t0, t1, on_sup, on_exh, counts, trace, ntrace, ws, out
 
     Returns the number of substeps taken, or −1 if MAX_SUBSTEPS was exceeded.
     """
-    v_sup = p[L.VP_V_ON] if on_sup else p[L.VP_V_OFF]
-    v_exh = p[L.NV + L.VP_V_ON] if on_exh else p[L.NV + L.VP_V_OFF]
+    v_sup = coil_voltage(p, L.SUPPLY, on_sup)
+    v_exh = coil_voltage(p, L.EXHAUST, on_exh)
     t = t0
     steps = 0
     allow_quiet = True
@@ -342,10 +355,10 @@ def advance_segment(y, p, t0, t1, on_sup, on_exh, counts, trace, ntrace, ws, out
             _record(trace, ntrace, t, y, v_sup, v_exh)
             continue
         allow_quiet = True
-        flying = modes[M_SUP] == FLYING or modes[M_EXH] == FLYING
+        flying = modes[L.M_SUP] == L.FLYING or modes[L.M_EXH] == L.FLYING
         if flying:
             h = p[L.PC_H_FINE]
-        elif modes[M_PISTON_HELD] == 0:
+        elif modes[L.M_PISTON_HELD] == 0:
             h = p[L.PC_H_PISTON]
         else:
             h = p[L.PC_H_COARSE]
@@ -387,7 +400,7 @@ def step_period(y, p, duty_sup, duty_exh, counts, trace, ntrace):
     n = L.N_STATE
     ws = (np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n))
     out = np.empty(n)
-    modes = np.zeros(N_MODES, dtype=np.int64)
+    modes = np.zeros(L.N_MODES, dtype=np.int64)
     g0 = np.empty(N_GUARDS)
     g1 = np.empty(N_GUARDS)
     total = 0
@@ -396,8 +409,8 @@ def step_period(y, p, duty_sup, duty_exh, counts, trace, ntrace):
         ntrace,
         0.0,
         y,
-        p[L.VP_V_ON] if t_sup > 0.0 else p[L.VP_V_OFF],
-        p[L.NV + L.VP_V_ON] if t_exh > 0.0 else p[L.NV + L.VP_V_OFF],
+        coil_voltage(p, L.SUPPLY, t_sup > 0.0),
+        coil_voltage(p, L.EXHAUST, t_exh > 0.0),
     )
     for s in range(3):
         a = edges[s]

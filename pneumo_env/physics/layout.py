@@ -3,7 +3,12 @@
 The kernels never see a Python object: the plant state is one float64 vector and
 the parameters are one float64 vector. These constants name every slot; the
 parameter dataclasses in :mod:`pneumo_env.params` fill them and a test keeps the
-two in step.
+two in step. The integrator's work vectors are named here too: the integer mode
+vector (``M_*``), the guard vector (``G_*``) and the substep-trace columns
+(``TRACE_*``). A slot that differs between the two valves is a tuple indexed by the
+valve index k (``SUPPLY`` = 0, ``EXHAUST`` = 1), e.g. ``VALVE_LIFT[k]``: kernels never
+compute a slot by arithmetic. ``tests/physics/test_layout.py`` checks that the slots
+are distinct and in range.
 
 State vector (thesis (2.31), plus three slots the thesis does not need):
 
@@ -42,9 +47,18 @@ ARMED_SUP = 10
 ARMED_EXH = 11
 N_STATE = 12
 
-#: Offsets of a valve's (current, lift, velocity) triple in the state vector.
-VALVE_STATE_OFFSET = (I_SUP, I_EXH)
-#: Offsets of a valve's armed flag in the state vector.
+# ------------------------------------------------------------------ per valve
+# Valve index k: 0 supply, 1 exhaust. Every per-valve slot is a tuple indexed by k.
+SUPPLY = 0
+EXHAUST = 1
+N_VALVES = 2
+#: State slot of valve k's coil current [A].
+VALVE_CURRENT = (I_SUP, I_EXH)
+#: State slot of valve k's plunger lift [m].
+VALVE_LIFT = (X_SUP, X_EXH)
+#: State slot of valve k's plunger velocity [m/s].
+VALVE_VELOCITY = (V_SUP, V_EXH)
+#: State slot of valve k's armed flag (opening-count hysteresis).
 VALVE_ARMED = (ARMED_SUP, ARMED_EXH)
 
 STATE_NAMES = (
@@ -116,5 +130,61 @@ PC_H_COARSE = PC_BASE + 27  # s, substep while only coils and pressure move
 PC_H_PISTON = PC_BASE + 28  # s, substep while the piston slides (plungers pinned)
 N_PARAMS = PC_BASE + 29
 
-#: Offset of each valve's block: index 0 supply, 1 exhaust.
-VALVE_BLOCK = (0, NV)
+SUPPLY_BLOCK = 0
+EXHAUST_BLOCK = NV
+#: Offset of valve k's parameter block: slot ``VALVE_BLOCK[k] + VP_*``.
+VALVE_BLOCK = (SUPPLY_BLOCK, EXHAUST_BLOCK)
+
+# ---------------------------------------------------------------- mode vector
+# Integer vector of the hybrid modes, frozen for one substep (physics/rhs.py fills it).
+M_SUP = 0  # plunger mode of the supply valve: FLYING, SEATED or OPEN
+M_EXH = 1  # same for the exhaust valve
+M_PISTON_HELD = 2  # 1 while static friction or an end stop holds the piston
+M_BLOCK_SUP = 3  # 1 while the supply coil current is held at zero (diode/clamp off-phase)
+M_BLOCK_EXH = 4  # same for the exhaust coil
+M_PISTON_DIR = 5  # ±1, sign of piston motion frozen for a substep
+M_BAND = 6  # 1 while a sliding piston is inside the Karnopp band |v| < Δv
+N_MODES = 7
+#: Mode slot of valve k's plunger mode.
+VALVE_MODE = (M_SUP, M_EXH)
+#: Mode slot of valve k's blocked-coil flag.
+VALVE_BLOCKED = (M_BLOCK_SUP, M_BLOCK_EXH)
+
+# Values of a plunger-mode slot.
+FLYING = 0  # free between the stops
+SEATED = 1  # pinned on the seat (x_p = 0) by a non-positive net force
+OPEN = 2  # pinned at full lift by a non-negative net force
+
+# --------------------------------------------------------------------- guards
+# A guard is positive while its mode lasts; the integrator locates its zero crossing.
+# Guards that belong to modes that exclude each other still get their own slot, and an
+# inactive guard holds INACTIVE. The order matters only for ties (two guards crossing at
+# the same fraction of a substep: the lower slot wins).
+#: Flying plunger of valve k reaches its seat: x_p.
+G_SEAT = (0, 4)
+#: Seated plunger of valve k lifts off: −F_net(x_p = 0), (2.15).
+G_LIFT_OFF = (1, 5)
+#: Plunger of valve k pinned at full lift is released: F_net(x_p,max).
+G_RELEASE = (2, 6)
+#: Flying plunger of valve k reaches full lift: x_p,max − x_p.
+G_FULL_LIFT = (3, 7)
+G_PISTON_BREAKAWAY = 8  # held piston: F_s − |F_e| (at a stop: F_s ∓ F_e), (2.24)
+G_PISTON_LOW_STOP = 9  # sliding piston reaches x = 0: x
+G_PISTON_HIGH_STOP = 10  # sliding piston reaches full stroke: x_cyl,max − x
+G_PISTON_REVERSAL = 11  # sliding piston's velocity through zero: v·direction
+#: Coil current of valve k reaches zero behind a diode or clamp in the off-phase: i.
+G_COIL_ZERO = (12, 13)
+G_KARNOPP_EXIT = 14  # sliding piston leaves the Karnopp band: Δv − |v|, (2.24)
+#: Armed flying plunger of valve k crosses its open threshold: x_open − x_p.
+G_OPEN_THRESHOLD = (15, 16)
+N_GUARDS = 17
+#: Value of a guard that cannot fire in the current mode.
+INACTIVE = 1e300
+
+# -------------------------------------------------------------- substep trace
+# One row per substep: time, the state vector, the two coil voltages.
+TRACE_TIME = 0  # s, time since the start of the period
+TRACE_STATE = 1  # first state column: state slot j is column TRACE_STATE + j
+#: Trace column of valve k's coil voltage [V].
+TRACE_VOLTAGE = (TRACE_STATE + N_STATE, TRACE_STATE + N_STATE + 1)
+N_TRACE_COLS = TRACE_STATE + N_STATE + 2

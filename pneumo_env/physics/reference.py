@@ -11,8 +11,8 @@ import numpy as np
 from numba import njit
 
 from pneumo_env.physics import layout as L
-from pneumo_env.physics.integrator import project, rk4
-from pneumo_env.physics.rhs import N_MODES, determine_modes
+from pneumo_env.physics.integrator import coil_voltage, project, rk4
+from pneumo_env.physics.rhs import determine_modes
 
 
 @njit(cache=True, error_model="numpy")
@@ -28,7 +28,7 @@ def reference_period(y, p, duty_sup, duty_exh, h, counts):
     k4 = np.empty(L.N_STATE)
     tmp = np.empty(L.N_STATE)
     out = np.empty(L.N_STATE)
-    modes = np.zeros(N_MODES, dtype=np.int64)
+    modes = np.zeros(L.N_MODES, dtype=np.int64)
     steps = 0
     for s in range(3):
         a = edges[s]
@@ -37,8 +37,8 @@ def reference_period(y, p, duty_sup, duty_exh, h, counts):
             continue
         on_sup = 0.5 * (a + b) < t_sup
         on_exh = 0.5 * (a + b) < t_exh
-        v_sup = p[L.VP_V_ON] if on_sup else p[L.VP_V_OFF]
-        v_exh = p[L.NV + L.VP_V_ON] if on_exh else p[L.NV + L.VP_V_OFF]
+        v_sup = coil_voltage(p, L.SUPPLY, on_sup)
+        v_exh = coil_voltage(p, L.EXHAUST, on_exh)
         n = int(np.ceil((b - a) / h - 1e-9))
         hh = (b - a) / n
         for _ in range(n):

@@ -21,25 +21,11 @@ from pneumo_env.physics.cylinder import (
 )
 from pneumo_env.physics.valve import coil_current_rate, orifice_mass_flow, plunger_net_force
 
-# Plunger modes.
-FLYING = 0
-SEATED = 1
-OPEN = 2
-# Indices into the integer mode vector.
-M_SUP = 0
-M_EXH = 1
-M_PISTON_HELD = 2
-M_BLOCK_SUP = 3
-M_BLOCK_EXH = 4
-M_PISTON_DIR = 5  # ±1, sign of piston motion frozen for a substep
-M_BAND = 6  # 1 while a sliding piston is inside the Karnopp band |v| < Δv
-N_MODES = 7
-
 
 @njit(cache=True, error_model="numpy")
 def port_pressure_difference(y, p, k):
     """P_u − P_d across valve k as the thesis labels its ports: (2.28d) and (2.29d)."""
-    if k == 0:
+    if k == L.SUPPLY:
         return p[L.PC_P_SUP] - y[L.P_CYL]
     return y[L.P_CYL] - p[L.PC_P_ATM]
 
@@ -47,19 +33,19 @@ def port_pressure_difference(y, p, k):
 @njit(cache=True, error_model="numpy")
 def valve_mode(y, p, k):
     """SEATED / OPEN if valve k's plunger rests on a stop that holds it, else FLYING."""
-    base = k * L.NV
-    off = k * 3
-    x = y[off + 1]
-    if y[off + 2] != 0.0:
-        return FLYING
+    base = L.VALVE_BLOCK[k]
+    i = y[L.VALVE_CURRENT[k]]
+    x = y[L.VALVE_LIFT[k]]
+    if y[L.VALVE_VELOCITY[k]] != 0.0:
+        return L.FLYING
     dp = port_pressure_difference(y, p, k)
     if x <= 0.0:
-        if plunger_net_force(p, base, y[off], 0.0, 0.0, dp) <= 0.0:
-            return SEATED
+        if plunger_net_force(p, base, i, 0.0, 0.0, dp) <= 0.0:
+            return L.SEATED
     elif x >= p[base + L.VP_X_MAX]:
-        if plunger_net_force(p, base, y[off], x, 0.0, dp) >= 0.0:
-            return OPEN
-    return FLYING
+        if plunger_net_force(p, base, i, x, 0.0, dp) >= 0.0:
+            return L.OPEN
+    return L.FLYING
 
 
 @njit(cache=True, error_model="numpy")
@@ -74,55 +60,65 @@ def piston_direction(y, p):
 
 
 @njit(cache=True, error_model="numpy")
+def coil_blocked(y, p, k, on):
+    """1 while valve k's coil current is held at zero by a diode or clamp in the off-phase."""
+    blocks = p[L.VALVE_BLOCK[k] + L.VP_OFF_BLOCKS] > 0.5
+    at_zero = y[L.VALVE_CURRENT[k]] <= 0.0
+    return 1 if ((not on) & blocks & at_zero) else 0
+
+
+@njit(cache=True, error_model="numpy")
 def determine_modes(y, p, on_sup, on_exh, modes):
     """Fill ``modes`` for the state ``y`` and the PWM phase of each valve."""
-    modes[M_SUP] = valve_mode(y, p, 0)
-    modes[M_EXH] = valve_mode(y, p, 1)
+    modes[L.M_SUP] = valve_mode(y, p, L.SUPPLY)
+    modes[L.M_EXH] = valve_mode(y, p, L.EXHAUST)
+    modes[L.M_BLOCK_SUP] = coil_blocked(y, p, L.SUPPLY, on_sup)
+    modes[L.M_BLOCK_EXH] = coil_blocked(y, p, L.EXHAUST, on_exh)
     held = False
     if y[L.V_CYL] == 0.0:
         held = piston_held(p, y[L.X_CYL], external_force(p, y[L.X_CYL], y[L.P_CYL]))
-    modes[M_PISTON_HELD] = 1 if held else 0
-    modes[M_PISTON_DIR] = piston_direction(y, p)
-    modes[M_BAND] = 1 if (not held and abs(y[L.V_CYL]) < p[L.PC_DV_KARNOPP]) else 0
-    modes[M_BLOCK_SUP] = 1 if (not on_sup and p[L.VP_OFF_BLOCKS] > 0.5 and y[L.I_SUP] <= 0.0) else 0
-    blocks_exh = p[L.NV + L.VP_OFF_BLOCKS] > 0.5
-    modes[M_BLOCK_EXH] = 1 if (not on_exh and blocks_exh and y[L.I_EXH] <= 0.0) else 0
+    modes[L.M_PISTON_HELD] = 1 if held else 0
+    modes[L.M_PISTON_DIR] = piston_direction(y, p)
+    modes[L.M_BAND] = 1 if (not held and abs(y[L.V_CYL]) < p[L.PC_DV_KARNOPP]) else 0
 
 
 @njit(cache=True, error_model="numpy")
 def _valve_rates(y, p, k, volt, mode, blocked, dy):
     """(2.31a)-(2.31c) for the supply valve (k = 0), (2.31d)-(2.31f) for the exhaust (k = 1)."""
-    base = k * L.NV
-    off = k * 3
-    i = y[off]
-    x = y[off + 1]
-    v = y[off + 2]
-    dy[off] = coil_current_rate(p, base, volt, i, x, blocked)
-    if mode == FLYING:
+    base = L.VALVE_BLOCK[k]
+    i_slot = L.VALVE_CURRENT[k]
+    x_slot = L.VALVE_LIFT[k]
+    v_slot = L.VALVE_VELOCITY[k]
+    i = y[i_slot]
+    x = y[x_slot]
+    v = y[v_slot]
+    dy[i_slot] = coil_current_rate(p, base, volt, i, x, blocked)
+    if mode == L.FLYING:
         dp = port_pressure_difference(y, p, k)
-        dy[off + 1] = v
-        dy[off + 2] = plunger_net_force(p, base, i, x, v, dp) / p[base + L.VP_MASS]
+        dy[x_slot] = v
+        dy[v_slot] = plunger_net_force(p, base, i, x, v, dp) / p[base + L.VP_MASS]
     else:
-        dy[off + 1] = 0.0
-        dy[off + 2] = 0.0
+        dy[x_slot] = 0.0
+        dy[v_slot] = 0.0
 
 
 @njit(cache=True, error_model="numpy")
 def rhs(y, p, volt_sup, volt_exh, modes, dy):
     """ẏ for the whole plant, (2.31a)-(2.31i), written into ``dy``."""
-    _valve_rates(y, p, 0, volt_sup, modes[M_SUP], modes[M_BLOCK_SUP] == 1, dy)
-    _valve_rates(y, p, 1, volt_exh, modes[M_EXH], modes[M_BLOCK_EXH] == 1, dy)
+    _valve_rates(y, p, L.SUPPLY, volt_sup, modes[L.M_SUP], modes[L.M_BLOCK_SUP] == 1, dy)
+    _valve_rates(y, p, L.EXHAUST, volt_exh, modes[L.M_EXH], modes[L.M_BLOCK_EXH] == 1, dy)
     x = y[L.X_CYL]
     v = y[L.V_CYL]
     pc = y[L.P_CYL]
-    held = modes[M_PISTON_HELD] == 1
+    held = modes[L.M_PISTON_HELD] == 1
     dy[L.X_CYL] = 0.0 if held else v  # (2.31g)
-    dy[L.V_CYL] = piston_acceleration(p, x, v, pc, held, modes[M_PISTON_DIR], modes[M_BAND] == 1)
+    direction = modes[L.M_PISTON_DIR]
+    dy[L.V_CYL] = piston_acceleration(p, x, v, pc, held, direction, modes[L.M_BAND] == 1)
     t_gas = y[L.T_GAS]
     t_air = p[L.PC_T_AIR]
     # (2.28f), (2.29f): supply flow into, exhaust flow out of the cylinder.
-    m_sup = orifice_mass_flow(p, 0, y[L.X_SUP], p[L.PC_P_SUP], pc, t_air, t_gas)
-    m_exh = orifice_mass_flow(p, L.NV, y[L.X_EXH], pc, p[L.PC_P_ATM], t_gas, t_air)
+    m_sup = orifice_mass_flow(p, L.SUPPLY_BLOCK, y[L.X_SUP], p[L.PC_P_SUP], pc, t_air, t_gas)
+    m_exh = orifice_mass_flow(p, L.EXHAUST_BLOCK, y[L.X_EXH], pc, p[L.PC_P_ATM], t_gas, t_air)
     m_net = m_sup - m_exh  # (2.30c)
     if p[L.PC_THERMAL] > 0.5:
         h_sup = m_sup * (t_air if m_sup > 0.0 else t_gas)

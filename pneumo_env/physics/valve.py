@@ -1,7 +1,7 @@
 """The 2/2 on/off solenoid valve: coil, electromagnet, plunger and orifice (thesis 2.3).
 
 Pure numba kernels over the flat parameter vector ``p``; ``base`` is the offset
-of the valve's block (0 for the supply valve, ``layout.NV`` for the exhaust valve).
+of the valve's block, ``layout.VALVE_BLOCK[k]`` (``SUPPLY_BLOCK`` or ``EXHAUST_BLOCK``).
 """
 
 import math

@@ -105,10 +105,9 @@ def _check_states(states: np.ndarray, pp: PlantParams, where: str) -> None:
     x = states[:, L.X_CYL]
     assert x.min() >= 0.0 and x.max() <= pp.cylinder.stroke_m, f"{where}: piston out of stroke"
     for k, v in enumerate((pp.supply, pp.exhaust)):
-        off = L.VALVE_STATE_OFFSET[k]
-        lift = states[:, off + 1]
+        lift = states[:, L.VALVE_LIFT[k]]
         assert lift.min() >= 0.0 and lift.max() <= v.stroke_m, f"{where}: valve {k} lift"
-        cur = states[:, off]
+        cur = states[:, L.VALVE_CURRENT[k]]
         i_max = pp.pwm_voltage_v / v.coil_resistance_at_temperature_ohm * (1.0 + I_TOL_REL)
         assert cur.min() >= 0.0, f"{where}: valve {k} coil current {cur.min()!r} < 0"
         assert cur.max() <= i_max, f"{where}: valve {k} coil current {cur.max()!r} > U/R"
