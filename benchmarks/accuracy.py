@@ -1,7 +1,7 @@
 """Fast integrator vs the 1 µs reference: per-state maximum error over random duty sequences.
 
 Usage: ``python benchmarks/accuracy.py [--seeds 5] [--periods 400]``. Prints a Markdown table
-(error as a fraction of each state's range, see ``reference.state_ranges``) for the README.
+(error as a fraction of each state's range, see ``reference_solver.state_ranges``) for the README.
 """
 
 import argparse
@@ -11,7 +11,7 @@ import numpy as np
 
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
-from pneumo_env.physics.reference import compare_to_reference, random_duty_sequence
+from pneumo_env.physics.reference_solver import compare_to_reference, random_duty_sequence
 
 
 def main() -> None:
@@ -32,7 +32,7 @@ def main() -> None:
         worst, arg, same, t_fast, t_ref, n = 0.0, "", True, 0.0, 0.0, 0
         for seed in range(args.seeds):
             duties = random_duty_sequence(np.random.default_rng(seed), args.periods)
-            r = compare_to_reference(params, duties)
+            r = compare_to_reference(params.to_array(), duties)
             e = r["error"][: L.ARMED_SUP]
             if e.max() > worst:
                 worst, arg = float(e.max()), L.STATE_NAMES[int(e.argmax())]

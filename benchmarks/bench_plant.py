@@ -25,7 +25,7 @@ from numba import njit
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
 from pneumo_env.physics.integrator import N_TRACE_COLS, step_period
-from pneumo_env.physics.reference import random_duty_sequence, reference_period
+from pneumo_env.physics.reference_solver import random_duty_sequence, reference_period
 from pneumo_env.plant import Plant, rest_state
 
 

@@ -9,6 +9,8 @@ import numpy as np
 from pneumo_env.params import PlantParams, check_range
 from pneumo_env.physics import layout as L
 from pneumo_env.physics.integrator import N_TRACE_COLS, step_period
+from pneumo_env.physics.state import rest_state as physics_rest_state
+from pneumo_env.physics.state import spring_balance_pressure
 
 TRACE_COLUMNS = ("t_s", *L.STATE_NAMES, "supply_coil_voltage_v", "exhaust_coil_voltage_v")
 
@@ -38,23 +40,14 @@ def rest_state(
     that position, P = P_atm + (k·x + F_cylpld)/A (from (2.23) with zero friction);
     at x = 0 that is the ≈ 2 bar of thesis 5.5.
     """
-    c = params.cylinder
-    check_range("rest_state", "position_m", position_m, 0.0, c.stroke_m)
+    check_range("rest_state", "position_m", position_m, 0.0, params.cylinder.stroke_m)
+    p = params.to_array()
     if pressure_pa is None:
-        pressure_pa = (
-            params.atmospheric_pressure_pa
-            + (c.spring_rate_n_per_m * position_m + c.spring_preload_n) / c.piston_area_m2
-        )
+        pressure_pa = spring_balance_pressure(p, position_m)
     check_range(
         "rest_state", "pressure_pa", pressure_pa, 0.0, max(params.supply_pressure_pa, 1.0), True
     )
-    y = np.zeros(L.N_STATE)
-    y[L.X_CYL] = position_m
-    y[L.P_CYL] = pressure_pa
-    y[L.T_GAS] = params.air_temperature_k
-    y[L.ARMED_SUP] = 1.0
-    y[L.ARMED_EXH] = 1.0
-    return y
+    return physics_rest_state(p, position_m, pressure_pa)
 
 
 def check_duty(name: str, duty: float) -> float:

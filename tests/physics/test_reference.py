@@ -1,4 +1,4 @@
-"""The fast integrator against a slow reference of the same equations (1 µs fixed RK4)."""
+"""The fast integrator against the reference solver: the same equations by 1 µs fixed RK4."""
 
 import dataclasses
 
@@ -7,14 +7,21 @@ import pytest
 
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
-from pneumo_env.physics.reference import compare_to_reference, random_duty_sequence
+from pneumo_env.physics.reference_solver import (
+    compare_to_reference,
+    random_duty_sequence,
+    reference_period,
+    state_ranges,
+)
+from pneumo_env.plant import rest_state
 
 TOL = 1e-3  # maximum error per state, as a fraction of the state's range (issue spec)
 PHYSICAL = [j for j in range(L.N_STATE) if j not in (L.ARMED_SUP, L.ARMED_EXH)]
 
 
 def _check(params, seed, n):
-    res = compare_to_reference(params, random_duty_sequence(np.random.default_rng(seed), n))
+    duties = random_duty_sequence(np.random.default_rng(seed), n)
+    res = compare_to_reference(params.to_array(), duties)
     worst = {L.STATE_NAMES[j]: float(res["error"][j]) for j in PHYSICAL}
     assert max(worst.values()) <= TOL, worst
     np.testing.assert_array_equal(res["openings_fast"], res["openings_ref"])
@@ -48,9 +55,6 @@ def test_long_sequences_match_reference(seed):
 @pytest.mark.slow
 def test_reference_is_converged():
     """The reference itself: halving its step changes no state by more than TOL/10."""
-    from pneumo_env.physics.reference import reference_period
-    from pneumo_env.plant import rest_state
-
     params = PlantParams()
     p = params.to_array()
     duties = random_duty_sequence(np.random.default_rng(5), 60)
@@ -63,8 +67,6 @@ def test_reference_is_converged():
         reference_period(b, p, ds, de, 0.5e-6, cb)
         sa.append(a.copy())
         sb.append(b.copy())
-    from pneumo_env.physics.reference import state_ranges
-
-    err = np.abs(np.array(sa) - np.array(sb)).max(axis=0) / state_ranges(params, np.array(sb))
+    err = np.abs(np.array(sa) - np.array(sb)).max(axis=0) / state_ranges(p, np.array(sb))
     assert err[PHYSICAL].max() <= TOL / 10, err
     np.testing.assert_array_equal(ca, cb)

@@ -1,4 +1,7 @@
-"""A slow reference solution of the same equations: fixed tiny-step RK4, no event location.
+"""The reference solver: a slow solution of the same equations by fixed tiny-step RK4.
+
+(Not to be confused with :mod:`pneumo_env.references`, the reference trajectories a
+controller tracks.)
 
 It shares the right-hand side and the mode logic with the fast integrator but
 none of its step control: no multirate, no event location, no exact quiet path.
@@ -7,12 +10,15 @@ Every mode change is detected at the end of a step of length ``h`` (default
 compare the fast integrator against it.
 """
 
+import time
+
 import numpy as np
 from numba import njit
 
 from pneumo_env.physics import layout as L
-from pneumo_env.physics.integrator import coil_voltage, project, rk4
+from pneumo_env.physics.integrator import N_TRACE_COLS, coil_voltage, project, rk4, step_period
 from pneumo_env.physics.rhs import determine_modes
+from pneumo_env.physics.state import rest_state
 
 
 @njit(cache=True, error_model="numpy")
@@ -71,36 +77,44 @@ def random_duty_sequence(rng: np.random.Generator, n: int) -> np.ndarray:
     return duties
 
 
-def state_ranges(params, reference_states: np.ndarray) -> np.ndarray:
-    """The range each state's error is normalised by: its physical span (currents U/R,
-    lifts x_p,max, piston stroke, P_sup − P_atm) or, for velocities and gas temperature,
-    the span the reference trajectory covered."""
+def state_ranges(p: np.ndarray, reference_states: np.ndarray) -> np.ndarray:
+    """The range each state's error is normalised by.
+
+    Its physical span where it has one (coil currents U/R, plunger lifts x_p,max,
+    piston stroke, P_sup − P_atm), else (velocities, gas temperature) the span the
+    reference trajectory covered.
+
+    Args:
+        p: parameter vector (layout.N_PARAMS).
+        reference_states: (n, N_STATE) states of the reference trajectory.
+    """
     spans = np.ptp(reference_states, axis=0)
     rng = np.maximum(spans, 1e-12)
-    rng[L.I_SUP] = params.pwm_voltage_v / params.supply.coil_resistance_at_temperature_ohm
-    rng[L.I_EXH] = params.pwm_voltage_v / params.exhaust.coil_resistance_at_temperature_ohm
-    rng[L.X_SUP] = params.supply.stroke_m
-    rng[L.X_EXH] = params.exhaust.stroke_m
-    rng[L.X_CYL] = params.cylinder.stroke_m
-    rng[L.P_CYL] = params.supply_pressure_pa - params.atmospheric_pressure_pa
+    for k in range(L.N_VALVES):
+        base = L.VALVE_BLOCK[k]
+        rng[L.VALVE_CURRENT[k]] = p[base + L.VP_V_ON] / p[base + L.VP_R_COIL]
+        rng[L.VALVE_LIFT[k]] = p[base + L.VP_X_MAX]
+        rng[L.VALVE_ARMED[k]] = 1.0
+    rng[L.X_CYL] = p[L.PC_X_CYL_MAX]
+    rng[L.P_CYL] = p[L.PC_P_SUP] - p[L.PC_P_ATM]
     rng[L.T_GAS] = max(spans[L.T_GAS], 1.0)
-    rng[L.ARMED_SUP] = rng[L.ARMED_EXH] = 1.0
     return rng
 
 
-def compare_to_reference(params, duties: np.ndarray, h_ref: float = 1e-6) -> dict:
+def compare_to_reference(p: np.ndarray, duties: np.ndarray, h_ref: float = 1e-6) -> dict:
     """Run the fast integrator and the reference side by side from rest over ``duties``.
 
-    Returns the per-state maximum error at the period ends normalised by
-    :func:`state_ranges`, the opening counts of both, and the wall time of each.
+    Args:
+        p: parameter vector (layout.N_PARAMS), e.g. ``PlantParams().to_array()``.
+        duties: (n, 2) supply and exhaust duties.
+        h_ref: the reference's fixed step [s].
+
+    Returns:
+        The per-state maximum error at the period ends normalised by
+        :func:`state_ranges`, the opening counts of both, the wall time of each and
+        both trajectories.
     """
-    import time
-
-    from pneumo_env.physics.integrator import N_TRACE_COLS, step_period
-    from pneumo_env.plant import rest_state
-
-    p = params.to_array()
-    y = rest_state(params)
+    y = rest_state(p)
     yr = y.copy()
     trace = np.empty((0, N_TRACE_COLS))
     ntrace = np.zeros(1, dtype=np.int64)
@@ -124,7 +138,7 @@ def compare_to_reference(params, duties: np.ndarray, h_ref: float = 1e-6) -> dic
         fast.append(y.copy())
         ref.append(yr.copy())
     fast_arr, ref_arr = np.array(fast), np.array(ref)
-    err = np.abs(fast_arr - ref_arr).max(axis=0) / state_ranges(params, ref_arr)
+    err = np.abs(fast_arr - ref_arr).max(axis=0) / state_ranges(p, ref_arr)
     return {
         "error": err,
         "openings_fast": c_fast,
