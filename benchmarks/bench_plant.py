@@ -134,7 +134,7 @@ def main() -> None:
     )
     print(
         f"| reference, 1 µs RK4, random duties | {1 / t_ref:,.0f} | {t_ref * 1e6:.0f} | "
-        f"{0.02 / 1e-6:.0f} |"
+        f"{params.period_s / 1e-6:.0f} |"
     )
     print(f"| `Plant.step` from Python, random duties | {1 / t_py:,.0f} | {t_py * 1e6:.1f} | |")
     print(

@@ -8,15 +8,21 @@ import numpy as np
 
 from pneumo_env.params import PlantParams, check_range
 from pneumo_env.physics import layout as L
-from pneumo_env.physics.integrator import N_TRACE_COLS, step_period
+from pneumo_env.physics.run import PlantError, PlantRunner
 from pneumo_env.physics.state import rest_state as physics_rest_state
 from pneumo_env.physics.state import spring_balance_pressure
 
+__all__ = [
+    "TRACE_COLUMNS",
+    "PeriodResult",
+    "Plant",
+    "PlantError",
+    "check_duty",
+    "rest_state",
+    "simulate",
+]
+
 TRACE_COLUMNS = ("t_s", *L.STATE_NAMES, "supply_coil_voltage_v", "exhaust_coil_voltage_v")
-
-
-class PlantError(RuntimeError):
-    """The integrator failed (non-finite state or a runaway number of substeps)."""
 
 
 @dataclass(frozen=True)
@@ -76,9 +82,7 @@ class Plant:
         self.p = self.params.to_array()
         self.state = rest_state(self.params, position_m)
         self.time_s = 0.0
-        self._counts = np.zeros(2, dtype=np.int64)
-        self._ntrace = np.zeros(1, dtype=np.int64)
-        self._no_trace = np.empty((0, N_TRACE_COLS))
+        self._runner = PlantRunner(self.p)
 
     def reset(self, state: np.ndarray | None = None, position_m: float = 0.0) -> np.ndarray:
         self.state = (
@@ -94,23 +98,18 @@ class Plant:
         trace: bool = False,
         max_trace_rows: int = 20_000,
     ) -> PeriodResult:
-        """Advance one PWM period with the given duties (each in [0, 1])."""
+        """Advance one PWM period with the given duties (each in [0, 1]).
+
+        Raises:
+            ValueError: a duty outside [0, 1].
+            PlantError: the integrator failed (see :mod:`pneumo_env.physics.run`).
+        """
         ds = check_duty("duty_supply", duty_supply)
         de = check_duty("duty_exhaust", duty_exhaust)
-        self._counts[:] = 0
-        self._ntrace[0] = 0
-        buf = np.empty((max_trace_rows, N_TRACE_COLS)) if trace else self._no_trace
-        n = step_period(self.state, self.p, ds, de, self._counts, buf, self._ntrace)
-        if n < 0:
-            raise PlantError(
-                f"integrator failed with status {-n} at t={self.time_s:.6f} s "
-                f"(duties {ds}, {de}); state={self.state.tolist()}"
-            )
-        tr = None
-        if trace:
-            tr = buf[: self._ntrace[0]].copy()
-        self.time_s += self.params.period_s
-        return PeriodResult(self._counts.copy(), n, tr)
+        run = self._runner
+        n = run.step(self.state, ds, de, self.time_s, max_trace_rows if trace else 0)
+        self.time_s += run.period_s
+        return PeriodResult(run.openings.copy(), n, run.trace() if trace else None)
 
     @property
     def piston_position_m(self) -> float:
@@ -124,30 +123,40 @@ class Plant:
 def simulate(
     params: PlantParams, duties: np.ndarray, state: np.ndarray | None = None, trace: bool = False
 ) -> dict[str, np.ndarray]:
-    """Run a (n, 2) sequence of (supply, exhaust) duties; per-period end states and openings."""
+    """Run a (n, 2) sequence of (supply, exhaust) duties; per-period end states and openings.
+
+    Returns ``states`` ((n + 1, N_STATE), the initial state first), ``openings``
+    ((n, 2)), ``t`` (the period boundaries [s]) and, with ``trace``, ``trace`` (every
+    substep, time from the start of the run).
+
+    Raises:
+        ValueError: ``duties`` is not (n, 2) or holds a duty outside [0, 1].
+        PlantError: the integrator failed.
+    """
     duties = np.asarray(duties, dtype=float)
     if duties.ndim != 2 or duties.shape[1] != 2:
         raise ValueError(f"duties must have shape (n, 2), got {duties.shape}")
-    plant = Plant(params)
-    if state is not None:
-        plant.reset(state)
+    bad = ~((duties >= 0.0) & (duties <= 1.0))
+    if bad.any():
+        k, j = np.argwhere(bad)[0]
+        check_duty(f"duties[{k}, {j}]", duties[k, j])
+    run = PlantRunner(params.to_array())
+    y = rest_state(params) if state is None else np.array(state, float)
+    t = np.arange(len(duties) + 1) * run.period_s
+    y0 = y.copy()
+    if not trace:
+        states, openings, _ = run.run(y, duties)
+        return {"states": np.vstack([y0, states]), "openings": openings, "t": t}
     states = np.empty((len(duties) + 1, L.N_STATE))
-    openings = np.zeros((len(duties), 2), dtype=np.int64)
-    states[0] = plant.state
+    openings = np.zeros((len(duties), L.N_VALVES), dtype=np.int64)
+    states[0] = y0
     traces = []
     for k, (ds, de) in enumerate(duties):
-        r = plant.step(ds, de, trace=trace)
-        states[k + 1] = plant.state
-        openings[k] = r.openings
-        if trace:
-            tr = r.trace.copy()
-            tr[:, 0] += k * params.period_s
-            traces.append(tr)
-    out = {
-        "states": states,
-        "openings": openings,
-        "t": np.arange(len(duties) + 1) * params.period_s,
-    }
-    if trace:
-        out["trace"] = np.concatenate(traces) if traces else np.empty((0, N_TRACE_COLS))
-    return out
+        run.step(y, ds, de, t[k], trace_rows=20_000)
+        states[k + 1] = y
+        openings[k] = run.openings
+        tr = run.trace()
+        tr[:, L.TRACE_TIME] += t[k]
+        traces.append(tr)
+    tr_all = np.concatenate(traces) if traces else np.empty((0, L.N_TRACE_COLS))
+    return {"states": states, "openings": openings, "t": t, "trace": tr_all}

@@ -8,8 +8,8 @@ values (:mod:`.parameters`), so every parameter is dimensionless and O(1) and st
 positive. :func:`scipy.optimize.least_squares` (trust-region reflective with bounds)
 runs from the base values and seeded random points, each in two passes with an absolute
 forward-difference Jacobian (coarse, then fine: the hybrid plant is only piecewise
-smooth in θ); the simulation is the numba loop :func:`.simulation.run_periods` over
-``step_period``. The best start is reported with
+smooth in θ); the simulation is one numba loop over the log's periods
+(:func:`.simulation.simulate_log_array`). The best start is reported with
 
 * standard errors from the Jacobian, cov(θ) = σ² (JᵀJ)⁻¹ with σ² = 2 V_N / (N − p),
   mapped to the parameter values by the delta method (σ_value = value · σ_θ);
@@ -28,9 +28,10 @@ from scipy.optimize import least_squares
 
 from pneumo_env.calibration import parameters as fp
 from pneumo_env.calibration.logs import BenchLog
-from pneumo_env.calibration.simulation import initial_state, run_periods
+from pneumo_env.calibration.simulation import initial_state, simulate_log_array
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
+from pneumo_env.physics.run import PlantError
 
 
 @dataclass(frozen=True)
@@ -195,7 +196,6 @@ class LogResiduals:
                 base.supply_pressure_pa - base.atmospheric_pressure_pa
             )
         self.pressure_weight = pressure_weight
-        self.states = np.empty((len(log), L.N_STATE))
         self.n = len(log) * (2 if use_pressure else 1)
         self._last: tuple[np.ndarray, np.ndarray] | None = None
 
@@ -206,8 +206,10 @@ class LogResiduals:
         """States at every row, or None if the integrator failed."""
         p0 = self.log.pressure_pa[0] if self.log.pressure_pa is not None else None
         y = initial_state(params, self.log.position_m[0], p0)
-        k = run_periods(params.to_array(), self.duties, y, self.states)
-        return None if k >= 0 else self.states
+        try:
+            return simulate_log_array(params.to_array(), self.duties, y)
+        except PlantError:
+            return None
 
     def __call__(self, theta: np.ndarray) -> np.ndarray:
         theta = np.asarray(theta, dtype=float)

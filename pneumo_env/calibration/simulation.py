@@ -1,43 +1,41 @@
-"""Fast per-period simulation of a bench log: one numba loop over ``step_period``."""
+"""Fast per-period simulation of a bench log: one numba call over all its periods.
+
+Row k of a log is measured at the start of period k, before ``duties[k]`` acts, so the
+simulated state at row 0 is the initial state and the last row's duties are not used.
+The periods run through :class:`pneumo_env.physics.run.PlantRunner` (one numba loop,
+failures raised as :class:`~pneumo_env.physics.run.PlantError`).
+"""
 
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
-from pneumo_env.physics.integrator import N_TRACE_COLS, step_period
-from pneumo_env.plant import PlantError, rest_state
+from pneumo_env.physics.run import PlantError, PlantRunner
+from pneumo_env.plant import rest_state
+
+__all__ = ["PlantError", "initial_state", "simulate_log", "simulate_log_array"]
 
 
-@njit(cache=True)
-def run_periods(p, duties, y, states_out):
-    """Apply ``duties[k]`` for k = 0..n−2 from state ``y``; ``states_out[k]`` = state at t_k.
-
-    Row k of a log is measured at the start of period k, before ``duties[k]`` acts, so
-    ``states_out[0]`` is the initial state and the last row's duties are not used.
+def simulate_log_array(p: np.ndarray, duties: np.ndarray, y0: np.ndarray) -> np.ndarray:
+    """(n, N_STATE) states at the start of every logged period, from a parameter vector.
 
     Args:
         p: parameter vector (layout.N_PARAMS).
-        duties: (n, 2) float64 supply and exhaust duties.
-        y: initial state (layout.N_STATE), advanced in place to t_{n−1}.
-        states_out: (n, layout.N_STATE) output.
+        duties: (n, 2) supply and exhaust duties of the log's rows.
+        y0: state at row 0 (not modified).
 
-    Returns:
-        −1 on success, else the period index at which the integrator failed.
+    Raises:
+        PlantError: the integrator failed (its ``period`` is the log row that failed).
     """
-    counts = np.zeros(2, dtype=np.int64)
-    ntrace = np.zeros(1, dtype=np.int64)
-    trace = np.empty((0, N_TRACE_COLS))
-    n = duties.shape[0]
-    states_out[0, :] = y
-    for k in range(n - 1):
-        status = step_period(y, p, duties[k, 0], duties[k, 1], counts, trace, ntrace)
-        if status < 0:
-            return k
-        states_out[k + 1, :] = y
-    return -1
+    duties = np.ascontiguousarray(duties, dtype=np.float64)
+    states = np.empty((len(duties), L.N_STATE))
+    y = np.array(y0, dtype=np.float64)
+    states[0] = y
+    if len(duties) > 1:
+        states[1:], _, _ = PlantRunner(p).run(y, duties[:-1])
+    return states
 
 
 def initial_state(
@@ -61,9 +59,4 @@ def simulate_log(params: PlantParams, duties: np.ndarray, y0: np.ndarray) -> np.
     Raises:
         PlantError: the integrator failed.
     """
-    duties = np.ascontiguousarray(duties, dtype=np.float64)
-    states = np.empty((len(duties), L.N_STATE))
-    k = run_periods(params.to_array(), duties, np.array(y0, dtype=np.float64), states)
-    if k >= 0:
-        raise PlantError(f"integrator failed in period {k} (duties {duties[k].tolist()})")
-    return states
+    return simulate_log_array(params.to_array(), duties, y0)

@@ -45,11 +45,12 @@ INACTIVE = L.INACTIVE
 N_TRACE_COLS = L.N_TRACE_COLS  # t, state, coil voltages
 EVENT_TIME_TOL = 1e-8  # s, bracket width at which event location stops
 MAX_EVENT_ITER = 8
-MAX_SUBSTEPS = 200_000  # per period; guards against a Zeno loop
+MAX_SUBSTEPS = 200_000  # per PWM segment; guards against a Zeno loop
 
+# Failure codes; the status convention is written down once, in physics/run.py.
 STATUS_OK = 0
-STATUS_NONFINITE = 1
-STATUS_TOO_MANY_STEPS = 2
+STATUS_NONFINITE = 1  # a state became NaN or ±inf
+STATUS_TOO_MANY_STEPS = 2  # more than MAX_SUBSTEPS substeps in one PWM segment
 
 
 @njit(cache=True, error_model="numpy")
@@ -387,7 +388,7 @@ def step_period(y, p, duty_sup, duty_exh, counts, trace, ntrace):
         ntrace: int64[1], rows of ``trace`` written so far (updated).
 
     Returns:
-        Substeps taken (>= 0), or −STATUS_* on failure.
+        Substeps taken (>= 0), or −STATUS_* on failure (see :mod:`pneumo_env.physics.run`).
     """
     period = p[L.PC_PERIOD]
     t_sup = duty_sup * period  # (2.28a): high for t <= u·T

@@ -16,8 +16,9 @@ import numpy as np
 from numba import njit
 
 from pneumo_env.physics import layout as L
-from pneumo_env.physics.integrator import N_TRACE_COLS, coil_voltage, project, rk4, step_period
+from pneumo_env.physics.integrator import coil_voltage, project, rk4
 from pneumo_env.physics.rhs import determine_modes
+from pneumo_env.physics.run import PlantRunner
 from pneumo_env.physics.state import rest_state
 
 
@@ -113,26 +114,27 @@ def compare_to_reference(p: np.ndarray, duties: np.ndarray, h_ref: float = 1e-6)
         The per-state maximum error at the period ends normalised by
         :func:`state_ranges`, the opening counts of both, the wall time of each and
         both trajectories.
+
+    Raises:
+        PlantError: the fast integrator failed.
     """
+    run = PlantRunner(p)
     y = rest_state(p)
     yr = y.copy()
-    trace = np.empty((0, N_TRACE_COLS))
-    ntrace = np.zeros(1, dtype=np.int64)
-    c_fast = np.zeros(2, dtype=np.int64)
     c_ref = np.zeros(2, dtype=np.int64)
+    c_fast = np.zeros(2, dtype=np.int64)
     fast, ref = [y.copy()], [yr.copy()]
     # warm-up on copies, so that loading the compiled kernels is not timed
-    step_period(y.copy(), p, 0.5, 0.0, c_fast.copy(), trace, ntrace)
+    run.step(y.copy(), 0.5, 0.0)
     reference_period(yr.copy(), p, 0.5, 0.0, 1e-4, c_ref.copy())
     t_fast = t_ref = 0.0
-    for ds, de in np.asarray(duties, dtype=float):
+    for k, (ds, de) in enumerate(np.asarray(duties, dtype=float)):
         t0 = time.perf_counter()
-        status = step_period(y, p, ds, de, c_fast, trace, ntrace)
+        run.step(y, ds, de, k * run.period_s)
         t1 = time.perf_counter()
         reference_period(yr, p, ds, de, h_ref, c_ref)
         t2 = time.perf_counter()
-        if status < 0:
-            raise RuntimeError(f"fast integrator failed with status {-status}")
+        c_fast += run.openings
         t_fast += t1 - t0
         t_ref += t2 - t1
         fast.append(y.copy())

@@ -20,7 +20,7 @@ import pytest
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
 from pneumo_env.physics.integrator import step_period
-from pneumo_env.plant import rest_state
+from pneumo_env.plant import Plant, rest_state
 
 NOMINAL = PlantParams()
 
@@ -125,3 +125,22 @@ def test_golden_sequence_exercises_both_valves_and_the_piston() -> None:
     assert ((d[:, 0] > 0) & (d[:, 1] > 0)).sum() > 20
     for name, (_, openings, _, _) in GOLDEN.items():
         assert min(openings) > 50, name
+
+
+@pytest.mark.parametrize("name", ["nominal", "thermal"])
+def test_plant_step_reproduces_the_recording(name: str) -> None:
+    """The same recording through ``Plant.step`` (``physics/run.py``), not the bare kernel."""
+    params = CASES[name]
+    plant = Plant(params, position_m=0.3 * params.cylinder.stroke_m)
+    digest = hashlib.sha256()
+    openings = np.zeros(2, dtype=np.int64)
+    substeps = 0
+    for ds, de in duty_sequence(240):
+        r = plant.step(ds, de)
+        openings += r.openings
+        substeps += r.substeps
+        digest.update(plant.state.astype("<f8").tobytes())
+    _, expected_openings, expected_substeps, sha = GOLDEN[name]
+    assert openings.tolist() == expected_openings
+    assert substeps == expected_substeps
+    assert digest.hexdigest() == sha
