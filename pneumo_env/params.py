@@ -23,6 +23,7 @@ from pneumo_env.physics import layout as L
 
 MU_0 = 4e-7 * math.pi  # H/m, vacuum permeability (thesis (2.12))
 OFF_PHASES = ("diode", "clamp", "zero")
+COIL_MODELS = ("thesis", "energy_consistent")
 
 
 def check_range(
@@ -103,6 +104,18 @@ class ValveParams:
     duty at 50 Hz. Equivalent to a ≈38 V drain clamp on the 28 V supply."""
     open_threshold_fraction: float = 0.05
     """Lift [fraction of stroke] above which a seated plunger counts as one opening."""
+    coil_model: str = "thesis"
+    """Coil circuit and inductance law. ``"thesis"`` (nominal): (2.7)-(2.8), L = L_0 + α_L·x_p
+    with the back-EMF i·dL/dt dropped, force (2.13); not energy-consistent (at full current
+    the magnet does ≈ 6.9 mJ of work per stroke that the circuit never supplies).
+    ``"energy_consistent"``: one law L(x_p) = L_leak + μ0·N²·A_p/(x_0 − x_p), the flux
+    linkage N·B·A_p of (2.12) over i as (2.4) defines L, with the full (2.6)
+    u = R·i + L·di/dt + i·(dL/dx_p)·ẋ_p and the force ½·i²·dL/dx_p, which is (2.13)
+    unchanged; L_0 and α_L are then unused. docs/model.md has the derivation."""
+    leakage_inductance_h: float = 0.0
+    """L_leak [H]: flux that links the coil but not the air gap (no force; x-independent).
+    ``coil_model="energy_consistent"`` only. Not in the thesis; 0 for want of data, which
+    gives L = 0.73 H seated and 0.91 H at full lift with the nominal N, A_p, x_0."""
 
     def __post_init__(self) -> None:
         inf = math.inf
@@ -128,6 +141,7 @@ class ValveParams:
                 "diode_drop_v": (0.0, 100.0),
                 "clamp_voltage_v": (0.0, 1000.0, True),
                 "open_threshold_fraction": (0.0, 1.0, True, True),
+                "leakage_inductance_h": (0.0, 1e3),
             },
         )
         if self.air_gap_m <= self.stroke_m:
@@ -138,6 +152,10 @@ class ValveParams:
         if self.off_phase not in OFF_PHASES:
             raise ValueError(
                 f"ValveParams.off_phase={self.off_phase!r} must be one of {OFF_PHASES}"
+            )
+        if self.coil_model not in COIL_MODELS:
+            raise ValueError(
+                f"ValveParams.coil_model={self.coil_model!r} must be one of {COIL_MODELS}"
             )
         if self.coil_resistance_at_temperature_ohm <= 0.0:
             raise ValueError(
@@ -167,6 +185,19 @@ class ValveParams:
     def orifice_area_m2(self) -> float:
         """π(d_o/2)² of (2.14) [m²]."""
         return math.pi * (self.orifice_diameter_m / 2.0) ** 2
+
+    @property
+    def energy_consistent(self) -> bool:
+        """True for ``coil_model="energy_consistent"``."""
+        return self.coil_model == "energy_consistent"
+
+    def inductance_at_h(self, lift_m: float) -> float:
+        """L(x_p) [H] of the selected coil model: (2.7), or L_leak + μ0·N²·A_p/(x_0 − x_p)."""
+        if self.energy_consistent:
+            return self.leakage_inductance_h + 2.0 * self.magnetic_constant / (
+                self.air_gap_m - lift_m
+            )
+        return self.inductance_h + self.inductance_slope_h_per_m * lift_m
 
     def off_voltage_v(self) -> float:
         """Coil voltage in the off-phase while current flows [V]."""
@@ -362,6 +393,9 @@ class PlantParams:
             p[base + L.VP_V_OFF] = v.off_voltage_v()
             p[base + L.VP_OFF_BLOCKS] = 0.0 if v.off_phase == "zero" else 1.0
             p[base + L.VP_OPEN_THRESHOLD] = v.open_threshold_fraction * v.stroke_m
+            p[base + L.VP_COIL_MODEL] = 1.0 if v.energy_consistent else 0.0
+            p[base + L.VP_L_LEAK] = v.leakage_inductance_h
+            p[base + L.VP_L_SEATED] = v.inductance_at_h(0.0)
         g = self.heat_capacity_ratio
         c = self.cylinder
         p[L.PC_P_SUP] = self.supply_pressure_pa

@@ -46,6 +46,8 @@ SYMBOLS: dict[str, dict[str, tuple[str, str]]] = {
         "diode_drop_v": ("— (5.7)", "V"),
         "clamp_voltage_v": ("— (5.7)", "V"),
         "open_threshold_fraction": ("—", "fraction of x_p,max"),
+        "coil_model": ("— ((2.6)-(2.8), (2.13))", "–"),
+        "leakage_inductance_h": ("— (L_leak)", "H"),
     },
     "CylinderParams": {
         "piston_area_m2": ("A_cyl (2.23)", "m²"),
@@ -240,6 +242,19 @@ def derived(pp: PlantParams) -> list[tuple[str, str, str, str]]:
                 "(x_0 − x_p,max)·√((F_pld + k_p·x_p,max) / (μ0·A_p·N²/2))",
                 fmt(i_hold),
                 "A",
+            ),
+            (
+                f"{name}: gap inductance seated / at full lift (energy-consistent coil)",
+                "L_leak + μ0·N²·A_p/(x_0 − x_p), x_p = 0 / x_p,max, from (2.4), (2.12)",
+                f"{fmt(v.leakage_inductance_h + 2 * k / v.air_gap_m)} / "
+                f"{fmt(v.leakage_inductance_h + 2 * k / (v.air_gap_m - v.stroke_m))}",
+                "H",
+            ),
+            (
+                f"{name}: magnet work over a stroke at full current",
+                "∫F_M dx = μ0·A_p·N²·(U/R_c)²/2·(1/(x_0 − x_p,max) − 1/x_0) (2.13)",
+                fmt(k * i_max**2 * (1 / (v.air_gap_m - v.stroke_m) - 1 / v.air_gap_m) * 1e3),
+                "mJ",
             ),
             (
                 f"{name}: curtain / port area at full lift",

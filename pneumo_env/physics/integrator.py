@@ -257,7 +257,7 @@ def _time_to_lift(p, k, y, volt):
     """
     base = L.VALVE_BLOCK[k]
     r = p[base + L.VP_R_COIL]
-    ind = p[base + L.VP_L0]
+    ind = p[base + L.VP_L_SEATED]  # seated: L(0) of either coil model, no back-EMF (ẋ_p = 0)
     need = p[base + L.VP_F_PRELOAD] - p[base + L.VP_A_ORIFICE] * port_pressure_difference(y, p, k)
     if need <= 0.0:
         return 0.0
@@ -273,14 +273,18 @@ def _time_to_lift(p, k, y, volt):
 
 @njit(cache=True, error_model="numpy", inline="always")
 def _quiet_coil(y, p, k, volt, dt):
-    """Valve k's seated coil current advanced exactly by dt."""
+    """Valve k's seated coil current advanced exactly by dt.
+
+    Seated, ẋ_p = 0 and L = L(0) in either coil model (layout.VP_L_SEATED), so the
+    circuit is a plain RL one and the exponential is its exact solution.
+    """
     base = L.VALVE_BLOCK[k]
     i_slot = L.VALVE_CURRENT[k]
     y[i_slot] = _coil_exact(
         y[i_slot],
         volt,
         p[base + L.VP_R_COIL],
-        p[base + L.VP_L0],
+        p[base + L.VP_L_SEATED],
         p[base + L.VP_OFF_BLOCKS] > 0.5,
         dt,
     )

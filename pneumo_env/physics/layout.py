@@ -95,7 +95,10 @@ VP_V_ON = 13  # V, coil voltage in the PWM on-phase (2.28a)
 VP_V_OFF = 14  # V, coil voltage in the off-phase while current flows (<= 0)
 VP_OFF_BLOCKS = 15  # 1: current stops at zero in the off-phase (diode/clamp)
 VP_OPEN_THRESHOLD = 16  # m, lift above which a seated plunger counts as opened
-NV = 17
+VP_COIL_MODEL = 17  # 0: thesis coil (2.7)-(2.8); 1: energy-consistent L(x) with full (2.6)
+VP_L_LEAK = 18  # H, L_leak of the energy-consistent inductance law
+VP_L_SEATED = 19  # H, inductance of the active coil model at x_p = 0 (quiet path)
+NV = 20
 
 # ------------------------------------------------------------------ common block
 PC_BASE = 2 * NV
@@ -180,6 +183,17 @@ G_OPEN_THRESHOLD = (15, 16)
 N_GUARDS = 17
 #: Value of a guard that cannot fire in the current mode.
 INACTIVE = 1e300
+
+# ---------------------------------------------------------------- energy audit
+# Columns of the (N_VALVES, N_ENERGY) accumulator of physics/energy.py, per valve [J].
+EN_ELECTRIC = 0  # ∫u·i dt, electrical work delivered to the coil
+EN_RESISTIVE = 1  # ∫R·i² dt, heat in the coil resistance
+EN_MAGNET = 2  # ∫F_M·ẋ_p dt, work of the magnetic force on the plunger
+EN_PRESSURE = 3  # ∫F_prs·ẋ_p dt, work of the pressure force (2.14) on the plunger
+EN_DAMPING = 4  # ∫b_p·ẋ_p² dt, heat in the plunger damping
+EN_IMPACT = 5  # kinetic + spring energy removed by projections (plastic impacts on a stop)
+EN_CLAMP = 6  # magnetic energy removed by projections (current or lift clamped)
+N_ENERGY = 7
 
 # -------------------------------------------------------------- substep trace
 # One row per substep: time, the state vector, the two coil voltages.

@@ -92,7 +92,7 @@ def _valve_rates(y, p, k, volt, mode, blocked, dy):
     i = y[i_slot]
     x = y[x_slot]
     v = y[v_slot]
-    dy[i_slot] = coil_current_rate(p, base, volt, i, x, blocked)
+    dy[i_slot] = coil_current_rate(p, base, volt, i, x, v, blocked)
     if mode == L.FLYING:
         dp = port_pressure_difference(y, p, k)
         dy[x_slot] = v

@@ -12,23 +12,47 @@ from pneumo_env.physics import layout as L
 
 
 @njit(cache=True, error_model="numpy")
-def coil_current_rate(p, base, volt, i, x, blocked):
-    """di/dt of the RL coil, (2.8) = (2.31a)/(2.31d).
+def coil_current_rate(p, base, volt, i, x, v, blocked):
+    """di/dt of the RL coil: (2.8) = (2.31a)/(2.31d), or the full (2.6).
 
-    The term i·dL/dt of (2.6) is neglected as the thesis does (2.8). ``blocked``
-    is set while a free-wheel diode or an output clamp has brought the current
-    to zero in the off-phase: a diode conducts one way only, so the current
+    ``coil_model="thesis"`` (VP_COIL_MODEL = 0): L = L_0 + α_L·x_p (2.7) and the
+    term i·dL/dt of (2.6) neglected, as the thesis does (2.8). ``"energy_consistent"``
+    (VP_COIL_MODEL = 1): L(x_p) = L_leak + 2K/(x_0 − x_p), with 2K = μ0·N²·A_p the
+    gap inductance of (2.4) with (2.12), and the full (2.6):
+    di/dt = (u − R·i − i·(dL/dx_p)·ẋ_p)/L(x_p), dL/dx_p = 2K/(x_0 − x_p)².
+
+    ``blocked`` is set while a free-wheel diode or an output clamp has brought the
+    current to zero in the off-phase: a diode conducts one way only, so the current
     stays at zero (a departure from the thesis's 0 V off-phase, section 5.7).
     """
     if blocked:
         return 0.0
+    r = p[base + L.VP_R_COIL]
+    if p[base + L.VP_COIL_MODEL] > 0.5:
+        gap = p[base + L.VP_X0] - x
+        two_k = 2.0 * p[base + L.VP_K_MAG]
+        inductance = p[base + L.VP_L_LEAK] + two_k / gap
+        back_emf = i * (two_k / (gap * gap)) * v  # i·(dL/dx_p)·ẋ_p of (2.6)
+        return (volt - r * i - back_emf) / inductance
     inductance = p[base + L.VP_L0] + p[base + L.VP_ALPHA_L] * x  # (2.7)
-    return (volt - p[base + L.VP_R_COIL] * i) / inductance
+    return (volt - r * i) / inductance
+
+
+@njit(cache=True, error_model="numpy")
+def inductance(p, base, x):
+    """L(x_p) [H] of the valve's coil model: (2.7), or L_leak + 2K/(x_0 − x_p)."""
+    if p[base + L.VP_COIL_MODEL] > 0.5:
+        return p[base + L.VP_L_LEAK] + 2.0 * p[base + L.VP_K_MAG] / (p[base + L.VP_X0] - x)
+    return p[base + L.VP_L0] + p[base + L.VP_ALPHA_L] * x
 
 
 @njit(cache=True, error_model="numpy")
 def magnetic_force(p, base, i, x):
-    """F_M = μ0·A_p·N²·i² / (2(x_0 − x_p)²), (2.13) with B of (2.12)."""
+    """F_M = μ0·A_p·N²·i² / (2(x_0 − x_p)²), (2.13) with B of (2.12).
+
+    The same law in both coil models: it is ½·i²·dL/dx_p of the energy-consistent
+    inductance L_leak + μ0·N²·A_p/(x_0 − x_p) (the co-energy force).
+    """
     gap = p[base + L.VP_X0] - x
     return p[base + L.VP_K_MAG] * i * i / (gap * gap)
 

@@ -217,7 +217,7 @@ def test_coil_rate_zero_at_v_over_r(base):
     r = P[base + L.VP_R_COIL]
     for volt in (28.0, 12.0, -0.7):
         for x in (0.0, P[base + L.VP_X_MAX]):
-            assert coil_current_rate(P, base, volt, volt / r, x, False) == pytest.approx(
+            assert coil_current_rate(P, base, volt, volt / r, x, 0.0, False) == pytest.approx(
                 0.0, abs=1e-12
             )
 
@@ -227,9 +227,17 @@ def test_coil_rate_hand_values():
     r = v.coil_resistance_at_temperature_ohm
     x = 0.4 * v.stroke_m
     ind = v.inductance_h + v.inductance_slope_h_per_m * x  # (2.7)
-    assert coil_current_rate(P, 0, 28.0, 0.1, x, False) == pytest.approx((28.0 - r * 0.1) / ind)
-    assert coil_current_rate(P, 0, 28.0, 0.0, 0.0, False) == pytest.approx(28.0 / v.inductance_h)
-    assert coil_current_rate(P, 0, -30.0, 0.0, 0.0, True) == 0.0  # blocked by diode/clamp
+    assert coil_current_rate(P, 0, 28.0, 0.1, x, 0.0, False) == pytest.approx(
+        (28.0 - r * 0.1) / ind
+    )
+    # (2.8) drops i·dL/dt: the plunger velocity does not enter the thesis coil
+    assert coil_current_rate(P, 0, 28.0, 0.1, x, 0.7, False) == coil_current_rate(
+        P, 0, 28.0, 0.1, x, 0.0, False
+    )
+    assert coil_current_rate(P, 0, 28.0, 0.0, 0.0, 0.0, False) == pytest.approx(
+        28.0 / v.inductance_h
+    )
+    assert coil_current_rate(P, 0, -30.0, 0.0, 0.0, 0.0, True) == 0.0  # blocked by diode/clamp
 
 
 @pytest.mark.parametrize("temp", [250.0, 300.0, 400.0])

@@ -53,6 +53,8 @@ VALVE_BAD: dict[str, list] = {
     "diode_drop_v": [-0.7, 200.0, NAN, INF],
     "clamp_voltage_v": [0.0, -30.0, 2000.0, NAN, INF],
     "open_threshold_fraction": [0.0, 1.0, -0.1, 1.5, NAN, INF],
+    "coil_model": ["bogus", "Thesis", "energy-consistent", "", None],
+    "leakage_inductance_h": [-0.1, 2e3, NAN, INF],
 }
 
 CYLINDER_BAD: dict[str, list] = {
@@ -312,7 +314,12 @@ def test_from_dict_validates_values():
 def _non_default() -> PlantParams:
     return PlantParams(
         supply=ValveParams(coil_temperature_k=353.15, off_phase="clamp", discharge_coefficient=0.7),
-        exhaust=ValveParams(off_phase="zero", inductance_slope_h_per_m=0.0),
+        exhaust=ValveParams(
+            off_phase="zero",
+            inductance_slope_h_per_m=0.0,
+            coil_model="energy_consistent",
+            leakage_inductance_h=0.05,
+        ),
         cylinder=CylinderParams(static_friction_n=55.5, dead_volume_m3=2.1e-5),
         supply_pressure_pa=9.1e5,
         thermal_model=True,
@@ -451,6 +458,14 @@ def _expected_array(pp: PlantParams) -> dict[int, float]:
                 base + L.VP_V_OFF: off_v,
                 base + L.VP_OFF_BLOCKS: 0.0 if v.off_phase == "zero" else 1.0,
                 base + L.VP_OPEN_THRESHOLD: v.open_threshold_fraction * v.stroke_m,
+                base + L.VP_COIL_MODEL: 1.0 if v.coil_model == "energy_consistent" else 0.0,
+                base + L.VP_L_LEAK: v.leakage_inductance_h,
+                # seated inductance: (2.7) at x = 0, or the gap law μ0·N²·A_p/x_0 + L_leak
+                base + L.VP_L_SEATED: (
+                    v.leakage_inductance_h + MU_0 * v.turns**2 * v.pole_area_m2 / v.air_gap_m
+                    if v.coil_model == "energy_consistent"
+                    else v.inductance_h
+                ),
             }
         )
     c = pp.cylinder
@@ -517,6 +532,7 @@ def test_to_array_zero_slots_are_only_the_legitimate_ones():
     for base in L.VALVE_BLOCK:
         may_be_zero |= {base + L.VP_ALPHA_L, base + L.VP_V_OFF, base + L.VP_OFF_BLOCKS}
         may_be_zero |= {base + L.VP_K_SPRING, base + L.VP_DAMPING}
+        may_be_zero |= {base + L.VP_COIL_MODEL, base + L.VP_L_LEAK}
     may_be_zero |= {L.PC_K_CYL, L.PC_F_CYL_PRELOAD, L.PC_F_STATIC, L.PC_F_COULOMB}
     may_be_zero |= {L.PC_B_VISCOUS}
     assert legit <= may_be_zero, sorted(legit - may_be_zero)

@@ -42,6 +42,15 @@ def test_other_off_phases_match_reference(off_phase):
     _check(PlantParams(supply=v, exhaust=v), 2, 120)
 
 
+@pytest.mark.parametrize("leak_h", [0.0, 0.1])
+def test_energy_consistent_coil_matches_reference(leak_h):
+    """The quiet path and closed-form lift-off with L(0) of the gap law, and the back-EMF."""
+    v = dataclasses.replace(
+        PlantParams().supply, coil_model="energy_consistent", leakage_inductance_h=leak_h
+    )
+    _check(PlantParams(supply=v, exhaust=v), 4, 120)
+
+
 def test_thermal_model_matches_reference():
     _check(PlantParams(thermal_model=True), 3, 120)
 
