@@ -219,11 +219,16 @@ class CylinderParams:
     spring_rate_n_per_m: float = 27e3
     """k_cyl [N/m] of (2.23). Tuned to the 'five openings' fact of thesis 5.4 (ref. set)."""
     spring_preload_n: float = 194.0
-    """F_cylpld [N] of (2.23). Fitted to thesis 5.5: P(x = 0) = P_atm + F/A = 2.0 bar."""
+    """F_cylpld [N] of (2.23). Fitted to thesis 5.5 (P_cyl ≈ 2·P_atm with the piston at
+    x = 0): the spring balance pressure there, P_atm + F_cylpld/A_cyl, is 2.0 bar. With static
+    friction a piston at rest at x = 0 leaves it only at P_atm + (F_cylpld + F_s)/A_cyl =
+    2.205 bar."""
     static_friction_n: float = 40.0
     """F_s [N] of (2.24). Estimate for seals + shaft: ±0.20 bar hysteresis (ref. set)."""
     coulomb_friction_n: float = 30.0
-    """Coulomb part of F(v) [N] in (2.24). Estimate (ref. set)."""
+    """F_c [N], Coulomb part of F(v) = F_c·sgn(v) + b·v in (2.24). An addition: the thesis's
+    F(v) is viscous only (0 restores it); without it friction would drop from F_s to b·Δv on
+    leaving the Karnopp band. Estimate (ref. set)."""
     viscous_friction_n_s_per_m: float = 150.0
     """Viscous part of F(v) [N·s/m] in (2.24). b/(2√(k_cyl·m)) = 0.91; ≈ 0.6 with the gas
     stiffness at mid stroke (ref. set)."""
@@ -295,7 +300,9 @@ class PlantParams:
     exhaust: ValveParams = field(default_factory=ValveParams)
     cylinder: CylinderParams = field(default_factory=CylinderParams)
     supply_pressure_pa: float = 8.2e5
-    """P_sup [Pa], absolute. Thesis 2.1: 8.2 bar (taken as absolute)."""
+    """P_sup [Pa], absolute. Thesis 2.1: 8.2 bar, taken as absolute (the thesis does not say).
+    Read as gauge (9.213e5 Pa) the supply opening thresholds fall by 1.4 points
+    (docs/model.md)."""
     atmospheric_pressure_pa: float = 1.013e5
     """P_atm [Pa]. Standard atmosphere."""
     air_temperature_k: float = 293.15
@@ -364,7 +371,10 @@ class PlantParams:
 
     @property
     def rest_pressure_pa(self) -> float:
-        """Pressure that just balances spring preload at x = 0 (thesis 5.5: ≈ 2 bar)."""
+        """Pressure that just balances spring preload at x = 0 (thesis 5.5: ≈ 2 bar) [Pa].
+
+        Static friction holds a piston at rest there until P_atm + (F_cylpld + F_s)/A_cyl.
+        """
         c = self.cylinder
         return self.atmospheric_pressure_pa + c.spring_preload_n / c.piston_area_m2
 

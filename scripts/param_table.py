@@ -56,7 +56,7 @@ SYMBOLS: dict[str, dict[str, tuple[str, str]]] = {
         "spring_rate_n_per_m": ("k_cyl (2.23)", "N/m"),
         "spring_preload_n": ("F_cylpld (2.23)", "N"),
         "static_friction_n": ("F_s (2.24)", "N"),
-        "coulomb_friction_n": ("F_c, Coulomb part of F(v) (2.24)", "N"),
+        "coulomb_friction_n": ("F_c, Coulomb part of F(v) (2.24), not in the thesis", "N"),
         "viscous_friction_n_s_per_m": ("b, viscous part of F(v) (2.24)", "N·s/m"),
         "karnopp_band_m_s": ("Δv (2.24)", "m/s"),
         "dead_volume_m3": ("V_d (2.27)", "m³"),
@@ -285,6 +285,12 @@ def derived(pp: PlantParams) -> list[tuple[str, str, str, str]]:
             "rest pressure at x = 0",
             "P_atm + F_cylpld / A_cyl (thesis 5.5: ≈ 2 bar)",
             fmt(p_rest),
+            "Pa",
+        ),
+        (
+            "pressure at which a piston at rest leaves x = 0",
+            "P_atm + (F_cylpld + F_s) / A_cyl (static friction (2.24))",
+            fmt(p_rest + c.static_friction_n / c.piston_area_m2),
             "Pa",
         ),
         (

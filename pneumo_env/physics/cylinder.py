@@ -32,12 +32,17 @@ def friction_force(p, v, direction, in_band):
 
     ``direction`` (±1) is the sign of motion and ``in_band`` whether |v| < Δv,
     both frozen for a substep: inside the Karnopp band the friction is
-    F_s·sgn(F_e) (= F_s·direction for a piston breaking away); outside it
-    F(v) = F_c·sgn(v) + b·v (Coulomb plus viscous). Freezing both keeps the
-    right-hand side smooth inside a substep, so a velocity reversal or the exit
-    from the band is a located event instead of a jump inside an RK4 step.
-    The thesis's third branch (|F_e| < F_s inside the band, friction = F_e) is
-    the held mode of :func:`piston_held`: an exact stick with v = 0.
+    F_s·direction, outside it F(v) = F_c·sgn(v) + b·v (Coulomb plus viscous; the
+    thesis's F(v) is viscous only, the Coulomb term F_c is an addition).
+    ``direction`` is sgn(v) for a moving piston and sgn(F_e) for one breaking away
+    from rest (:func:`pneumo_env.physics.rhs.piston_direction`), so inside the band
+    the thesis's F_s·sgn(F_e) holds at break-away; a piston *moving* against F_e
+    gets F_s·sgn(v) instead, a deliberate departure that keeps friction dissipative
+    (docs/model.md). Freezing both keeps the right-hand side smooth inside a
+    substep, so a velocity reversal or the exit from the band is a located event
+    instead of a jump inside an RK4 step. The thesis's second branch (|F_e| < F_s
+    inside the band, friction = F_e) is the held mode of :func:`piston_held`: an
+    exact stick with v = 0.
     """
     if in_band:
         return p[L.PC_F_STATIC] * direction
