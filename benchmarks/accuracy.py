@@ -21,10 +21,12 @@ def main() -> None:
     args = ap.parse_args()
     nominal = PlantParams()
     hot_diode = dataclasses.replace(nominal.supply, off_phase="diode", coil_temperature_k=380.0)
+    ec = dataclasses.replace(nominal.supply, coil_model="energy_consistent")
     cases = {
         "nominal (clamp, 300 K)": nominal,
         "diode, 380 K": nominal.replace(supply=hot_diode, exhaust=hot_diode),
         "thermal model": nominal.replace(thermal_model=True),
+        "energy-consistent coil": nominal.replace(supply=ec, exhaust=ec),
     }
     print("| case | max error (state) | openings fast = reference | fast µs/period | ref/fast |")
     print("|---|---|---|---|---|")
