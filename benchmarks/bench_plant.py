@@ -1,7 +1,9 @@
 """Plant speed benchmark: PWM periods per second for one plant on one core.
 
 Not a test (no test may depend on wall-clock speed). Run with ``make bench`` or
-``python benchmarks/bench_plant.py``; the figures in the README come from it.
+``python benchmarks/bench_plant.py``; the figures in the README come from it. Times are
+process CPU time (``time.process_time``), best of ``--repeats``, so that other load on a
+shared machine inflates them less than wall time would.
 
 Workloads, all at the default solver settings, starting from rest:
 * random: the harsh random duty sequence of the accuracy tests (both valves,
@@ -23,7 +25,7 @@ from numba import njit
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
 from pneumo_env.physics.integrator import N_TRACE_COLS, step_period
-from pneumo_env.physics.reference import random_duty_sequence, reference_period
+from pneumo_env.physics.reference_solver import random_duty_sequence, reference_period
 from pneumo_env.plant import Plant, rest_state
 
 
@@ -66,9 +68,9 @@ def best_of(fn, repeats):
     best = np.inf
     out = None
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         out = fn()
-        best = min(best, time.perf_counter() - t0)
+        best = min(best, time.process_time() - t0)
     return best, out
 
 
@@ -98,16 +100,21 @@ def main() -> None:
     y = rest_state(params)
     c = np.zeros(2, dtype=np.int64)
     reference_period(y, p, 0.0, 0.0, 1e-6, c)
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     for ds, de in duties[:n_ref]:
         reference_period(y, p, ds, de, 1e-6, c)
-    t_ref = (time.perf_counter() - t0) / n_ref
+    t_ref = (time.process_time() - t0) / n_ref
 
-    plant = Plant(params)
-    t0 = time.perf_counter()
-    for ds, de in duties[:2000]:
-        plant.step(ds, de)
-    t_py = (time.perf_counter() - t0) / 2000
+    def run_plant(seq):
+        plant = Plant(params)
+        for ds, de in seq:
+            plant.step(ds, de)
+
+    n_py = 2000
+    t_py, _ = best_of(lambda: run_plant(duties[:n_py]), args.repeats)
+    t_py /= n_py
+    t_py_idle, _ = best_of(lambda: run_plant(idle[:n_py]), args.repeats)
+    t_py_idle /= n_py
 
     per_rand = t_rand / args.periods
     print(f"# pneumo-env plant benchmark (one core, default solver {params.solver})")
@@ -127,11 +134,15 @@ def main() -> None:
     )
     print(
         f"| reference, 1 µs RK4, random duties | {1 / t_ref:,.0f} | {t_ref * 1e6:.0f} | "
-        f"{0.02 / 1e-6:.0f} |"
+        f"{params.period_s / 1e-6:.0f} |"
     )
     print(f"| `Plant.step` from Python, random duties | {1 / t_py:,.0f} | {t_py * 1e6:.1f} | |")
+    print(
+        f"| `Plant.step` from Python, idle (call overhead) | {1 / t_py_idle:,.0f} | "
+        f"{t_py_idle * 1e6:.2f} | |"
+    )
     print()
-    print(f"1800 s driving-type case: {t_track:.2f} s wall ({n_sup} + {n_exh} openings)")
+    print(f"1800 s driving-type case: {t_track:.2f} s CPU ({n_sup} + {n_exh} openings)")
     print(f"speed ratio fast / reference on random duties: {t_ref / per_rand:,.0f}x")
 
 

@@ -40,6 +40,7 @@ __all__ = [
 
 MU_0 = 4e-7 * math.pi  # H/m, vacuum permeability (thesis (2.12))
 OFF_PHASES = ("diode", "clamp", "zero")
+COIL_MODELS = ("thesis", "energy_consistent")
 
 
 def _check_fields(obj: Any, limits: dict[str, tuple]) -> None:
@@ -105,6 +106,18 @@ class ValveParams:
     duty at 50 Hz. Equivalent to a ≈38 V drain clamp on the 28 V supply."""
     open_threshold_fraction: float = 0.05
     """Lift [fraction of stroke] above which a seated plunger counts as one opening."""
+    coil_model: str = "thesis"
+    """Coil circuit and inductance law. ``"thesis"`` (nominal): (2.7)-(2.8), L = L_0 + α_L·x_p
+    with the back-EMF i·dL/dt dropped, force (2.13); not energy-consistent (at full current
+    the magnet does ≈ 6.9 mJ of work per stroke that the circuit never supplies).
+    ``"energy_consistent"``: one law L(x_p) = L_leak + μ0·N²·A_p/(x_0 − x_p), the flux
+    linkage N·B·A_p of (2.12) over i as (2.4) defines L, with the full (2.6)
+    u = R·i + L·di/dt + i·(dL/dx_p)·ẋ_p and the force ½·i²·dL/dx_p, which is (2.13)
+    unchanged; L_0 and α_L are then unused. docs/model.md has the derivation."""
+    leakage_inductance_h: float = 0.0
+    """L_leak [H]: flux that links the coil but not the air gap (no force; x-independent).
+    ``coil_model="energy_consistent"`` only. Not in the thesis; 0 for want of data, which
+    gives L = 0.73 H seated and 0.91 H at full lift with the nominal N, A_p, x_0."""
 
     def __post_init__(self) -> None:
         inf = math.inf
@@ -130,6 +143,7 @@ class ValveParams:
                 "diode_drop_v": (0.0, 100.0),
                 "clamp_voltage_v": (0.0, 1000.0, True),
                 "open_threshold_fraction": (0.0, 1.0, True, True),
+                "leakage_inductance_h": (0.0, 1e3),
             },
         )
         if self.air_gap_m <= self.stroke_m:
@@ -138,6 +152,7 @@ class ValveParams:
                 "(x_0 > x_p,max, else the force (2.13) is singular inside the stroke)"
             )
         check_choice("ValveParams", "off_phase", self.off_phase, OFF_PHASES)
+        check_choice("ValveParams", "coil_model", self.coil_model, COIL_MODELS)
         if self.coil_resistance_at_temperature_ohm <= 0.0:
             raise UserError(
                 f"ValveParams.coil_temperature_k={self.coil_temperature_k!r} gives a non-positive "
@@ -167,6 +182,19 @@ class ValveParams:
         """π(d_o/2)² of (2.14) [m²]."""
         return math.pi * (self.orifice_diameter_m / 2.0) ** 2
 
+    @property
+    def energy_consistent(self) -> bool:
+        """True for ``coil_model="energy_consistent"``."""
+        return self.coil_model == "energy_consistent"
+
+    def inductance_at_h(self, lift_m: float) -> float:
+        """L(x_p) [H] of the selected coil model: (2.7), or L_leak + μ0·N²·A_p/(x_0 − x_p)."""
+        if self.energy_consistent:
+            return self.leakage_inductance_h + 2.0 * self.magnetic_constant / (
+                self.air_gap_m - lift_m
+            )
+        return self.inductance_h + self.inductance_slope_h_per_m * lift_m
+
     def off_voltage_v(self) -> float:
         """Coil voltage in the off-phase while current flows [V]."""
         return {"diode": -self.diode_drop_v, "clamp": -self.clamp_voltage_v, "zero": 0.0}[
@@ -188,13 +216,16 @@ class CylinderParams:
     """k_cyl [N/m] of (2.23). Fitted to the 'five openings' fact of thesis 5.4 and the
     full-stroke opening duties of 6.6.1 (v1; v0: 27 kN/m, ref. set)."""
     spring_preload_n: float = 194.0
-    """F_cylpld [N] of (2.23). Fitted to thesis 5.5 ("about twice atmospheric" at x = 0): the
-    piston leaves x = 0 at P_atm + (F_cylpld + F_s)/A = 2.205 bar (the spring alone balances
-    P_atm + F_cylpld/A = 2.0 bar)."""
+    """F_cylpld [N] of (2.23). Fitted to thesis 5.5 (P_cyl ≈ 2·P_atm with the piston at
+    x = 0): the spring balance pressure there, P_atm + F_cylpld/A_cyl, is 2.0 bar. With static
+    friction a piston at rest at x = 0 leaves it only at P_atm + (F_cylpld + F_s)/A_cyl =
+    2.205 bar."""
     static_friction_n: float = 40.0
     """F_s [N] of (2.24). Estimate for seals + shaft: ±0.20 bar hysteresis (ref. set)."""
     coulomb_friction_n: float = 30.0
-    """Coulomb part of F(v) [N] in (2.24). Estimate (ref. set)."""
+    """F_c [N], Coulomb part of F(v) = F_c·sgn(v) + b·v in (2.24). An addition: the thesis's
+    F(v) is viscous only (0 restores it); without it friction would drop from F_s to b·Δv on
+    leaving the Karnopp band. Estimate (ref. set)."""
     viscous_friction_n_s_per_m: float = 150.0
     """Viscous part of F(v) [N·s/m] in (2.24). b/(2√(k_cyl·m)) = 0.91; ≈ 0.6 with the gas
     stiffness at mid stroke (ref. set)."""
@@ -266,7 +297,9 @@ class PlantParams:
     exhaust: ValveParams = field(default_factory=lambda: ValveParams(discharge_coefficient=0.64))
     cylinder: CylinderParams = field(default_factory=CylinderParams)
     supply_pressure_pa: float = 8.2e5
-    """P_sup [Pa], absolute. Thesis 2.1: 8.2 bar (taken as absolute)."""
+    """P_sup [Pa], absolute. Thesis 2.1: 8.2 bar, taken as absolute (the thesis does not say).
+    Read as gauge (9.213e5 Pa) the supply opening thresholds fall by 1.4 points
+    (docs/model.md)."""
     atmospheric_pressure_pa: float = 1.013e5
     """P_atm [Pa]. Standard atmosphere."""
     air_temperature_k: float = 293.15
@@ -334,7 +367,10 @@ class PlantParams:
 
     @property
     def rest_pressure_pa(self) -> float:
-        """Pressure that just balances spring preload at x = 0 (thesis 5.5: ≈ 2 bar)."""
+        """Pressure that just balances spring preload at x = 0 (thesis 5.5: ≈ 2 bar) [Pa].
+
+        Static friction holds a piston at rest there until P_atm + (F_cylpld + F_s)/A_cyl.
+        """
         c = self.cylinder
         return self.atmospheric_pressure_pa + c.spring_preload_n / c.piston_area_m2
 
@@ -363,6 +399,9 @@ class PlantParams:
             p[base + L.VP_V_OFF] = v.off_voltage_v()
             p[base + L.VP_OFF_BLOCKS] = 0.0 if v.off_phase == "zero" else 1.0
             p[base + L.VP_OPEN_THRESHOLD] = v.open_threshold_fraction * v.stroke_m
+            p[base + L.VP_COIL_MODEL] = 1.0 if v.energy_consistent else 0.0
+            p[base + L.VP_L_LEAK] = v.leakage_inductance_h
+            p[base + L.VP_L_SEATED] = v.inductance_at_h(0.0)
         g = self.heat_capacity_ratio
         c = self.cylinder
         p[L.PC_P_SUP] = self.supply_pressure_pa

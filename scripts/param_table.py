@@ -46,6 +46,8 @@ SYMBOLS: dict[str, dict[str, tuple[str, str]]] = {
         "diode_drop_v": ("— (5.7)", "V"),
         "clamp_voltage_v": ("— (5.7)", "V"),
         "open_threshold_fraction": ("—", "fraction of x_p,max"),
+        "coil_model": ("— ((2.6)-(2.8), (2.13))", "–"),
+        "leakage_inductance_h": ("— (L_leak)", "H"),
     },
     "CylinderParams": {
         "piston_area_m2": ("A_cyl (2.23)", "m²"),
@@ -54,7 +56,7 @@ SYMBOLS: dict[str, dict[str, tuple[str, str]]] = {
         "spring_rate_n_per_m": ("k_cyl (2.23)", "N/m"),
         "spring_preload_n": ("F_cylpld (2.23)", "N"),
         "static_friction_n": ("F_s (2.24)", "N"),
-        "coulomb_friction_n": ("F_c, Coulomb part of F(v) (2.24)", "N"),
+        "coulomb_friction_n": ("F_c, Coulomb part of F(v) (2.24), not in the thesis", "N"),
         "viscous_friction_n_s_per_m": ("b, viscous part of F(v) (2.24)", "N·s/m"),
         "karnopp_band_m_s": ("Δv (2.24)", "m/s"),
         "dead_volume_m3": ("V_d (2.27)", "m³"),
@@ -242,6 +244,19 @@ def derived(pp: PlantParams) -> list[tuple[str, str, str, str]]:
                 "A",
             ),
             (
+                f"{name}: gap inductance seated / at full lift (energy-consistent coil)",
+                "L_leak + μ0·N²·A_p/(x_0 − x_p), x_p = 0 / x_p,max, from (2.4), (2.12)",
+                f"{fmt(v.leakage_inductance_h + 2 * k / v.air_gap_m)} / "
+                f"{fmt(v.leakage_inductance_h + 2 * k / (v.air_gap_m - v.stroke_m))}",
+                "H",
+            ),
+            (
+                f"{name}: magnet work over a stroke at full current",
+                "∫F_M dx = μ0·A_p·N²·(U/R_c)²/2·(1/(x_0 − x_p,max) − 1/x_0) (2.13)",
+                fmt(k * i_max**2 * (1 / (v.air_gap_m - v.stroke_m) - 1 / v.air_gap_m) * 1e3),
+                "mJ",
+            ),
+            (
                 f"{name}: curtain / port area at full lift",
                 "π·d_o·x_p,max / (π·d_o²/4) (2.16)",
                 fmt(curtain / v.orifice_area_m2),
@@ -270,6 +285,12 @@ def derived(pp: PlantParams) -> list[tuple[str, str, str, str]]:
             "rest pressure at x = 0",
             "P_atm + F_cylpld / A_cyl (thesis 5.5: ≈ 2 bar)",
             fmt(p_rest),
+            "Pa",
+        ),
+        (
+            "pressure at which a piston at rest leaves x = 0",
+            "P_atm + (F_cylpld + F_s) / A_cyl (static friction (2.24))",
+            fmt(p_rest + c.static_friction_n / c.piston_area_m2),
             "Pa",
         ),
         (
