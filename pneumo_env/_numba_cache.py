@@ -21,6 +21,14 @@ functions keep numba's behaviour) and gives them a cache that
   the kernel recompiled (and the new entry saved over the corrupt one);
 * turns a failed write (full disk, permissions) into one warning and no cache.
 
+and whose entries are valid only for the exact kernel sources they were compiled from:
+numba checks the modification stamp of a cached function's *own* file only, so a cached
+caller (the env's ``engine_step``, the oracle's search) would keep an inlined copy of an
+older ``step_period`` after the integrator changed — silently wrong numbers after an upgrade
+or an edit. :func:`kernel_fingerprint` (a SHA-256 of every ``.py`` file of pneumo_env,
+baselines and agents that defines a numba kernel) is added to each entry's stamp, so any
+change to any kernel source invalidates every cached kernel.
+
 The warnings are :class:`NumbaCacheWarning` (a ``UserWarning``); set ``NUMBA_CACHE_DIR`` to
 choose the folder (``docs/robustness.md``).
 """
@@ -35,7 +43,31 @@ from pathlib import Path
 from typing import Any
 
 PACKAGE = "pneumo_env"
+KERNEL_PACKAGES = ("pneumo_env", "baselines", "agents")
+"""The packages whose numba kernels get the guarded, fingerprinted cache."""
 _warned: set[str] = set()
+_fingerprint: list[str] = []
+
+
+def kernel_fingerprint() -> str:
+    """SHA-256 over the sources of every module of :data:`KERNEL_PACKAGES` that uses numba
+    (computed once per process)."""
+    if not _fingerprint:
+        import hashlib
+        import importlib.util
+
+        digest = hashlib.sha256()
+        for name in KERNEL_PACKAGES:
+            spec = importlib.util.find_spec(name)
+            if spec is None or not spec.submodule_search_locations:
+                continue
+            for root in spec.submodule_search_locations:
+                for path in sorted(Path(root).rglob("*.py")):
+                    data = path.read_bytes()
+                    if b"numba" in data:
+                        digest.update(str(path.relative_to(root)).encode() + b"\0" + data)
+        _fingerprint.append(digest.hexdigest())
+    return _fingerprint[0]
 
 
 class NumbaCacheWarning(UserWarning):
@@ -70,7 +102,7 @@ def fallback_cache_dir() -> Path | None:
 
 def _is_ours(py_func: Any) -> bool:
     module = str(getattr(py_func, "__module__", "") or "")
-    return module == PACKAGE or module.startswith(PACKAGE + ".")
+    return any(module == p or module.startswith(p + ".") for p in KERNEL_PACKAGES)
 
 
 def install() -> None:
@@ -153,6 +185,8 @@ def install() -> None:
             return original(self)
         try:
             self._cache = GuardedCache(self.py_func)
+            files = self._cache._cache_file  # numba's IndexDataCacheFile
+            files._source_stamp = (files._source_stamp, kernel_fingerprint())
         except Exception as exc:  # numba: "no locator available"
             _warn_once(
                 "none",

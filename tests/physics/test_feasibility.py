@@ -20,7 +20,8 @@ from pneumo_env.feasibility import (
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
 from pneumo_env.physics.cylinder import external_force, piston_held
-from pneumo_env.physics.rhs import FLYING, OPEN, SEATED, valve_mode
+from pneumo_env.physics.layout import FLYING, OPEN, SEATED
+from pneumo_env.physics.rhs import valve_mode
 from pneumo_env.plant import Plant, rest_state
 
 DP_TOL_PA = 1e3
