@@ -20,6 +20,7 @@ CLI = {
     PACKAGE / "evaluation" / "cli.py",
     PACKAGE / "evaluation" / "thesis_cli.py",
     PACKAGE / "policies.py",
+    PACKAGE / "demo.py",
 }
 
 

@@ -15,13 +15,13 @@ import math
 import numpy as np
 import pytest
 
-from pneumo_env.params import MU_0, PlantParams
+from pneumo_env.params import MU_0, PlantParams, plant_params
 from pneumo_env.physics import layout as L
 from pneumo_env.physics.energy import audit_period, magnetic_energy, plunger_energy
 from pneumo_env.physics.valve import coil_current_rate, inductance, magnetic_force
 from pneumo_env.plant import Plant, rest_state
 
-NOMINAL = PlantParams()
+NOMINAL = plant_params("v0")  # recorded (golden) / sized on the v0 nominal at 93bdc52
 
 
 def with_coil(params: PlantParams, **changes) -> PlantParams:

@@ -179,10 +179,10 @@ def test_holding_pressure_difference_agrees_with_the_kernel(
     assert 0.0 < dp_hold < p_sup - p_atm - 2 * DP_TOL_PA
     p = params.to_array()
     y = rest_state(params, 0.0, p_atm + 1.0)
-    y[L.VALVE_STATE_OFFSET[k]] = (
+    y[L.VALVE_CURRENT[k]] = (
         params.pwm_voltage_v / getattr(params, valve).coil_resistance_at_temperature_ohm
     )
-    y[L.VALVE_STATE_OFFSET[k] + 1] = getattr(params, valve).stroke_m
+    y[L.VALVE_LIFT[k]] = getattr(params, valve).stroke_m
     for dp, mode in ((dp_hold + DP_TOL_PA, OPEN), (dp_hold - DP_TOL_PA, FLYING)):
         y[L.P_CYL] = p_sup - dp if valve == "supply" else p_atm + dp
         assert valve_mode(y, p, k) == mode

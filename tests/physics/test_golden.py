@@ -17,12 +17,12 @@ import hashlib
 import numpy as np
 import pytest
 
-from pneumo_env.params import PlantParams
+from pneumo_env.params import PlantParams, plant_params
 from pneumo_env.physics import layout as L
 from pneumo_env.physics.integrator import step_period
 from pneumo_env.plant import Plant, rest_state
 
-NOMINAL = PlantParams()
+NOMINAL = plant_params("v0")  # recorded (golden) / sized on the v0 nominal at 93bdc52
 
 
 def _both_valves(**changes) -> PlantParams:
