@@ -40,9 +40,13 @@ def test_a_changed_callee_invalidates_the_cached_caller(tmp_path) -> None:
     """)
     )
     script = "from pneumo_env.caller import twice; print(twice())"
-    env = {"PYTHONPATH": str(pkg), "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
+    env = {
+        "PYTHONPATH": str(pkg),
+        "NUMBA_CACHE_DIR": str(tmp_path / "cache"),
+        "PYTHONDONTWRITEBYTECODE": "1",
+    }  # no .pyc: its 1 s mtime stamp could hide the edit
     results = []
-    for k in (1, 5):
+    for k in (1, 50):
         callee.write_text(
             f"from numba import njit\n\n@njit(cache=True)\ndef value():\n    return {k}\n"
         )
@@ -51,4 +55,4 @@ def test_a_changed_callee_invalidates_the_cached_caller(tmp_path) -> None:
         )
         assert out.returncode == 0, out.stderr
         results.append(out.stdout.strip())
-    assert results == ["2", "10"]
+    assert results == ["2", "100"]
