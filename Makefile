@@ -11,7 +11,7 @@ $(STAMP): pyproject.toml
 	$(BIN)/pip install --quiet --upgrade pip
 	# torch first, pinned to the CPU wheel on disk, so nothing pulls a CUDA build
 	$(BIN)/pip install --quiet torch==2.13.0
-	$(BIN)/pip install --quiet -e ".[rl,dev,scale]"
+	$(BIN)/pip install --quiet -e ".[rl,dev,scale,export]"
 	touch $(STAMP)
 
 install: $(STAMP)

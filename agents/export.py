@@ -191,3 +191,80 @@ def with_exported_actor(policy: Any) -> Any:
         residual.model = actor
     policy.exported = True
     return policy
+
+
+def to_onnx(actor: MLPActor, path: Any, opset: int = 17) -> Any:
+    """Write ``actor`` as an ONNX graph: observation (n, d) float32 -> action (n, a) float32.
+
+    The graph is the actor exactly: the VecNormalize transform (if any), ``Gemm`` layers with
+    ``Tanh``/``Relu`` between them, and the output ``Clip`` (PPO) or ``Tanh`` rescaled to the
+    action bounds (SAC). Built from the arrays with ``onnx.helper`` (no torch export).
+
+    Returns:
+        The path written.
+    """
+    import onnx
+    from onnx import TensorProto, helper, numpy_helper
+
+    nodes, inits = [], []
+    d_in = int(actor.shapes[0, 1])
+    d_out = int(actor.shapes[-1, 0])
+    x = "observation"
+    if actor.obs_mean is not None:
+        scale = (1.0 / np.sqrt(actor.obs_var + actor.epsilon)).astype(np.float32)
+        inits += [
+            numpy_helper.from_array(actor.obs_mean.astype(np.float32), "obs_mean"),
+            numpy_helper.from_array(scale, "obs_scale"),
+            numpy_helper.from_array(np.float32(-actor.clip_obs), "obs_lo"),
+            numpy_helper.from_array(np.float32(actor.clip_obs), "obs_hi"),
+        ]
+        nodes += [
+            helper.make_node("Sub", [x, "obs_mean"], ["obs_centred"]),
+            helper.make_node("Mul", ["obs_centred", "obs_scale"], ["obs_scaled"]),
+            helper.make_node("Clip", ["obs_scaled", "obs_lo", "obs_hi"], ["obs_norm"]),
+        ]
+        x = "obs_norm"
+    offset = 0
+    n_layers = actor.shapes.shape[0]
+    for k in range(n_layers):
+        n_out, n_in = (int(v) for v in actor.shapes[k])
+        w = actor.flat[offset : offset + n_out * n_in].reshape(n_out, n_in)
+        b = actor.flat[offset + n_out * n_in : offset + n_out * n_in + n_out]
+        offset += n_out * n_in + n_out
+        inits += [numpy_helper.from_array(w, f"w{k}"), numpy_helper.from_array(b, f"b{k}")]
+        nodes.append(helper.make_node("Gemm", [x, f"w{k}", f"b{k}"], [f"h{k}"], transB=1))
+        x = f"h{k}"
+        if k < n_layers - 1:
+            op = "Tanh" if actor.activation == 0 else "Relu"
+            nodes.append(helper.make_node(op, [x], [f"a{k}"]))
+            x = f"a{k}"
+    low, high = actor.action_low.astype(np.float32), actor.action_high.astype(np.float32)
+    inits += [numpy_helper.from_array(low, "act_low"), numpy_helper.from_array(high, "act_high")]
+    if actor.squash:
+        inits += [
+            numpy_helper.from_array(np.float32(1.0), "one"),
+            numpy_helper.from_array(((high - low) * 0.5).astype(np.float32), "half_span"),
+        ]
+        nodes += [
+            helper.make_node("Tanh", [x], ["t"]),
+            helper.make_node("Add", ["t", "one"], ["t1"]),
+            helper.make_node("Mul", ["t1", "half_span"], ["t2"]),
+            helper.make_node("Add", ["t2", "act_low"], ["action"]),
+        ]
+    else:
+        nodes += [
+            helper.make_node("Max", [x, "act_low"], ["lo_clipped"]),
+            helper.make_node("Min", ["lo_clipped", "act_high"], ["action"]),
+        ]
+    graph = helper.make_graph(
+        nodes,
+        "pneumo_env_actor",
+        [helper.make_tensor_value_info("observation", TensorProto.FLOAT, ["n", d_in])],
+        [helper.make_tensor_value_info("action", TensorProto.FLOAT, ["n", d_out])],
+        inits,
+    )
+    model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", opset)])
+    model.doc_string = "Deterministic actor exported by pneumo-env (agents/export.py)"
+    onnx.checker.check_model(model)
+    onnx.save(model, str(path))
+    return path

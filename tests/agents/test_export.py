@@ -56,3 +56,29 @@ def test_vecnormalize_statistics_are_applied() -> None:
     z = np.clip((obs - 0.1) / np.sqrt(4.0 + 1e-8), -5.0, 5.0).astype(np.float32)
     np.testing.assert_allclose(actor.predict(obs)[0], model.predict(z, deterministic=True)[0],
                                atol=1e-5)  # fmt: skip
+
+
+@pytest.mark.parametrize(("algo", "run"), [("PPO", "ppo_randomized"), ("SAC", "sac_randomized")])
+def test_onnx_export_agrees_with_the_original(algo: str, run: str, tmp_path) -> None:
+    """ECU deployment: the ONNX graph (run by onnxruntime) equals SB3's deterministic predict
+    to 1e-5 on a few thousand observations, with and without observation normalisation."""
+    ort = pytest.importorskip("onnxruntime")
+    from types import SimpleNamespace
+
+    import stable_baselines3 as sb3
+
+    from agents.export import to_onnx
+
+    model = getattr(sb3, algo).load(ROOT / "runs" / run / "model.zip", device="cpu")
+    obs = _observations(model.observation_space, 3000, seed=4)
+    d = obs.shape[1]
+    rms = SimpleNamespace(mean=np.linspace(0, 0.2, d), var=np.linspace(1, 3, d))
+    vn = SimpleNamespace(norm_obs=True, obs_rms=rms, clip_obs=10.0, epsilon=1e-8)
+    for vecnorm in (None, vn):
+        actor = actor_from_sb3(model, vecnorm)
+        path = to_onnx(actor, tmp_path / f"{run}.onnx")
+        session = ort.InferenceSession(str(path), providers=["CPUExecutionProvider"])
+        got = session.run(["action"], {"observation": obs})[0]
+        x = obs if vecnorm is None else actor.normalize(obs.astype(np.float64)).astype(np.float32)
+        expected, _ = model.predict(x, deterministic=True)
+        np.testing.assert_allclose(got, expected, rtol=0, atol=1e-5)
