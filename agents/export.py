@@ -83,6 +83,9 @@ class MLPActor:
     """SAC: tanh of the output, rescaled to the action bounds; PPO: the output clipped."""
     action_low: np.ndarray
     action_high: np.ndarray
+    input_mask: np.ndarray | None = None
+    """Asymmetric actor-critic: 1 for the entries the actor reads, 0 for the privileged ones
+    (applied after the normalisation, as inside the policy). None: every entry."""
     obs_mean: np.ndarray | None = None
     """VecNormalize running mean (None: no normalisation)."""
     obs_var: np.ndarray | None = None
@@ -90,11 +93,15 @@ class MLPActor:
     epsilon: float = 1e-8
 
     def normalize(self, obs: np.ndarray) -> np.ndarray:
-        """VecNormalize's observation transform (identity without statistics)."""
-        if self.obs_mean is None:
-            return obs
-        z = (obs - self.obs_mean) / np.sqrt(self.obs_var + self.epsilon)
-        return np.clip(z, -self.clip_obs, self.clip_obs)
+        """VecNormalize's observation transform (identity without statistics), then the
+        actor's input mask."""
+        z = obs
+        if self.obs_mean is not None:
+            z = (obs - self.obs_mean) / np.sqrt(self.obs_var + self.epsilon)
+            z = np.clip(z, -self.clip_obs, self.clip_obs)
+        if self.input_mask is not None:
+            z = z * self.input_mask
+        return z
 
     def forward(self, obs: np.ndarray) -> np.ndarray:
         """(n, action_dim) float32 deterministic actions of (n, obs_dim) observations."""
@@ -141,8 +148,12 @@ def actor_from_sb3(model: Any, vecnormalize: Any = None) -> MLPActor:
     policy = model.policy
     name = type(model).__name__
     if name == "PPO":
-        if getattr(policy, "squash_output", False) or type(policy).__name__ != "ActorCriticPolicy":
-            raise ValueError(f"{name} with {type(policy).__name__}: only MlpPolicy is supported")
+        kind = type(policy).__name__
+        if getattr(policy, "squash_output", False) or kind not in (
+            "ActorCriticPolicy",
+            "AsymmetricPolicy",
+        ):
+            raise ValueError(f"{name} with {kind}: only MlpPolicy/AsymmetricPolicy are supported")
         hidden, act = _dense_layers(list(policy.mlp_extractor.policy_net))
         layers, squash = [*hidden, policy.action_net], False
     elif name == "SAC":
@@ -162,7 +173,9 @@ def actor_from_sb3(model: Any, vecnormalize: Any = None) -> MLPActor:
         mean = np.asarray(vecnormalize.obs_rms.mean, np.float64)
         var = np.asarray(vecnormalize.obs_rms.var, np.float64)
         clip, eps = float(vecnormalize.clip_obs), float(vecnormalize.epsilon)
+    mask = getattr(policy, "actor_mask", None)
     return MLPActor(
+        input_mask=None if mask is None else np.asarray(mask, np.float64),
         flat=np.concatenate(parts).astype(np.float32),
         shapes=np.array(shapes, dtype=np.int64),
         activation=ACTIVATIONS[act],
@@ -224,6 +237,10 @@ def to_onnx(actor: MLPActor, path: Any, opset: int = 17) -> Any:
             helper.make_node("Clip", ["obs_scaled", "obs_lo", "obs_hi"], ["obs_norm"]),
         ]
         x = "obs_norm"
+    if actor.input_mask is not None:
+        inits.append(numpy_helper.from_array(actor.input_mask.astype(np.float32), "input_mask"))
+        nodes.append(helper.make_node("Mul", [x, "input_mask"], ["obs_masked"]))
+        x = "obs_masked"
     offset = 0
     n_layers = actor.shapes.shape[0]
     for k in range(n_layers):

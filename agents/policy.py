@@ -48,7 +48,8 @@ def _sb3() -> Any:
 
 
 def model_algo(data: bytes, where: str) -> str:
-    """``"ppo"`` or ``"sac"``: the algorithm that saved the SB3 zip ``data``.
+    """``"ppo"``, ``"sac"`` or ``"recurrent_ppo"``: the algorithm that saved the SB3 zip
+    ``data``.
 
     Raises:
         ValueError: not an SB3 model zip, or another algorithm.
@@ -59,6 +60,9 @@ def model_algo(data: bytes, where: str) -> str:
     except (zipfile.BadZipFile, KeyError, ValueError) as err:
         raise ValueError(f"{where}: not a stable-baselines3 model ({err})") from None
     found = [algo for algo, key in _ALGO_KEYS.items() if key in record]
+    module = str((record.get("policy_class") or {}).get("__module__", ""))
+    if found == ["ppo"] and module.startswith("sb3_contrib.common.recurrent"):
+        found = ["recurrent_ppo"]
     if len(found) != 1:
         raise ValueError(f"{where}: a model of neither {list(_ALGO_KEYS)}")
     return found[0]
@@ -116,6 +120,10 @@ def load_model(files: AgentFiles) -> Any:
     sb3 = _sb3()
     algo = files.config.get("algo")
     algos = {"ppo": sb3.PPO, "sac": sb3.SAC}
+    if algo == "recurrent_ppo":
+        from sb3_contrib import RecurrentPPO
+
+        algos["recurrent_ppo"] = RecurrentPPO
     if algo not in algos:
         raise ValueError(f"{files.folder}/config.yaml: algo={algo!r} not in {list(algos)}")
     saved = model_algo(files.model, files.model_file)

@@ -32,7 +32,8 @@ from pneumo_env.files import atomic_path, ensure_writable_dir, savefig, write_te
 from pneumo_env.loading import from_mapping, read_mapping
 from pneumo_env.validation import check_bool, check_choice, check_int, check_str
 
-ALGOS = ("ppo", "sac")
+ALGOS = ("ppo", "sac", "recurrent_ppo")
+VEC_ENVS = ("dummy", "subproc", "native")
 
 
 @dataclass
@@ -42,13 +43,25 @@ class TrainConfig:
     name: str = "ppo_randomized"
     """Run name: outputs go to ``<out_dir>/<name>/``."""
     algo: str = "ppo"
-    """``"ppo"`` or ``"sac"`` (stable-baselines3)."""
+    """``"ppo"`` or ``"sac"`` (stable-baselines3), ``"recurrent_ppo"`` (sb3-contrib's
+    ``RecurrentPPO`` with an LSTM policy: the hidden coil temperatures, diode and spread are
+    partially observable)."""
     env_id: str = "PneumoActuatorRandomized-v1"
     """Registered env ID to train on."""
     env_kwargs: dict[str, Any] = field(default_factory=dict)
     """Keyword arguments forwarded to ``gymnasium.make``."""
     n_envs: int = 4
-    """Parallel training envs (SB3 DummyVecEnv)."""
+    """Parallel training envs."""
+    vec_env: str = "dummy"
+    """How the training envs are stepped: ``"dummy"`` (SB3's DummyVecEnv of ``n_envs``
+    ``gymnasium.make`` envs), ``"subproc"`` (SubprocVecEnv, one process each) or ``"native"``
+    (:class:`agents.vec_env.NativeVecEnv`: one batched vector env, same numbers as dummy;
+    not with ``residual``)."""
+    asymmetric_critic: bool = False
+    """Asymmetric actor-critic (PPO): the env observes the privileged plant states
+    (``env_kwargs.privileged`` must be true) and only the critic sees them; the actor's
+    inputs for them are masked to zero (:class:`agents.asymmetric.AsymmetricPolicy`), so the
+    deployed policy needs nothing an ECU does not have."""
     total_timesteps: int = 200_000
     """Environment steps to train for (all envs together)."""
     seed: int = 0
@@ -82,6 +95,16 @@ class TrainConfig:
     def __post_init__(self) -> None:
         o = "TrainConfig"
         check_choice(o, "algo", self.algo, ALGOS)
+        check_choice(o, "vec_env", self.vec_env, VEC_ENVS)
+        check_bool(o, "asymmetric_critic", self.asymmetric_critic)
+        if self.vec_env == "native" and self.residual is not None:
+            raise UserError("TrainConfig.vec_env='native' cannot run a residual agent; use dummy")
+        if self.asymmetric_critic and (
+            self.algo != "ppo" or not self.env_kwargs.get("privileged", False)
+        ):
+            raise UserError(
+                "TrainConfig.asymmetric_critic needs algo='ppo' and env_kwargs.privileged=true"
+            )
         for name in ("n_envs", "total_timesteps", "eval_every"):
             check_int(o, name, getattr(self, name), 1)
         check_int(o, "checkpoint_every", self.checkpoint_every, 0)
@@ -156,9 +179,11 @@ def evaluate(model, cfg: TrainConfig, vecnorm=None) -> dict[str, float]:
         if hasattr(model, "reset"):  # a classic controller: forget the previous episode
             model.reset()
         done, ret, err, n_open, steps = False, 0.0, 0.0, 0, 0
+        state, start = None, np.ones(1, dtype=bool)  # recurrent policies carry a state
         while not done:
             o = vecnorm.normalize_obs(obs) if vecnorm is not None else obs
-            action, _ = model.predict(o, deterministic=True)
+            action, state = model.predict(o, state, start, deterministic=True)
+            start = np.zeros(1, dtype=bool)
             obs, reward, terminated, truncated, info = env.step(action)
             ret += reward
             err += abs(info["reward_terms"]["tracking_error"])
@@ -213,6 +238,36 @@ def save_model(model: Any, path: Path) -> None:
         model.save(tmp)
 
 
+def _plant_version(cfg: TrainConfig) -> str:
+    """The plant version of the training env: the registered ID's, or ``params`` if given."""
+    params = cfg.env_kwargs.get("params")
+    if isinstance(params, str) and params in ("v0", "v1"):
+        return params
+    if params is not None:
+        return f"custom ({params!r})" if isinstance(params, str) else "custom"
+    return cfg.env_id.rsplit("-", 1)[-1]
+
+
+def _package_version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("pneumo-env")
+    except PackageNotFoundError:  # pragma: no cover - a bare checkout on sys.path
+        return "unknown"
+
+
+def _git_revision() -> str:
+    import subprocess
+
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True,
+                             cwd=Path(__file__).parent, timeout=5)  # fmt: skip
+        return out.stdout.strip() or "unknown"
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+
+
 def check_envs(cfg: TrainConfig) -> None:
     """Build the training and the evaluation env once, so that a bad env ID or option fails
     before training starts.
@@ -237,7 +292,7 @@ def train(cfg: TrainConfig) -> Path:
     from stable_baselines3 import PPO, SAC
     from stable_baselines3.common.callbacks import BaseCallback
     from stable_baselines3.common.env_util import make_vec_env
-    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
 
     import pneumo_env  # noqa: F401
 
@@ -251,25 +306,45 @@ def train(cfg: TrainConfig) -> Path:
     torch.set_num_threads(1)  # reproducible and fair on a 2-core machine
 
     # --- environments: training envs seeded seed, seed+1, ...; evaluation on held-out seeds
-    venv = make_vec_env(
-        lambda: make_env(cfg.env_id, cfg.env_kwargs, cfg.residual),
-        n_envs=cfg.n_envs,
-        seed=cfg.seed,
-        vec_env_cls=DummyVecEnv,
-    )
+    if cfg.vec_env == "native":
+        from stable_baselines3.common.vec_env import VecMonitor
+
+        from agents.vec_env import NativeVecEnv
+
+        venv = VecMonitor(NativeVecEnv(cfg.env_id, cfg.n_envs, cfg.env_kwargs))
+        venv.seed(cfg.seed)
+    else:
+        venv = make_vec_env(
+            lambda: make_env(cfg.env_id, cfg.env_kwargs, cfg.residual),
+            n_envs=cfg.n_envs,
+            seed=cfg.seed,
+            vec_env_cls=DummyVecEnv if cfg.vec_env == "dummy" else SubprocVecEnv,
+        )
     if cfg.normalize_obs:
         venv = VecNormalize(venv, norm_obs=True, norm_reward=False)
 
     # --- the agent
-    algo_cls = {"ppo": PPO, "sac": SAC}[cfg.algo]
+    policy: Any = "MlpPolicy"
+    policy_kwargs = dict(cfg.policy_kwargs)
+    if cfg.algo == "recurrent_ppo":
+        from sb3_contrib import RecurrentPPO
+
+        algo_cls, policy = RecurrentPPO, "MlpLstmPolicy"
+    else:
+        algo_cls = {"ppo": PPO, "sac": SAC}[cfg.algo]
+    if cfg.asymmetric_critic:
+        from agents.asymmetric import AsymmetricPolicy, actor_mask
+
+        policy = AsymmetricPolicy
+        policy_kwargs["actor_mask"] = actor_mask(cfg.env_kwargs).tolist()
     model = algo_cls(
-        "MlpPolicy",
+        policy,
         venv,
         seed=cfg.seed,
         device="cpu",
         verbose=0,
         tensorboard_log=str(run_dir / "tb"),
-        policy_kwargs=cfg.policy_kwargs or None,
+        policy_kwargs=policy_kwargs or None,
         **cfg.algo_kwargs,
     )
 
@@ -334,6 +409,9 @@ def train(cfg: TrainConfig) -> Path:
     plot_learning_curve(rows, run_dir / "learning_curve.png", f"{cfg.algo.upper()} on {cfg.env_id}")
     resolved = dataclasses.asdict(cfg)
     resolved["_provenance"] = {
+        "plant_version": _plant_version(cfg),
+        "package_version": _package_version(),
+        "git_revision": _git_revision(),
         "train_wall_s": round(wall, 1),
         "num_timesteps": int(model.num_timesteps),
         "stable_baselines3": str(stable_baselines3.__version__),

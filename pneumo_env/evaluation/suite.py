@@ -135,8 +135,9 @@ def run_job(job: Job, factory: PolicyFactory | None = None) -> list[dict[str, An
     openings = np.empty((steps, n, 2), dtype=np.int64)
     reference = np.empty((steps, n))
     episode_start = np.ones(n, dtype=np.bool_)
+    state = None  # a recurrent policy's state (None for the others)
     for k in range(steps):
-        action, _ = policy.predict(obs, None, episode_start, True)
+        action, state = policy.predict(obs, state, episode_start, True)
         episode_start[:] = False
         obs, _, _, _, info = venv.step(action)
         if observe is not None:

@@ -90,3 +90,96 @@ def test_config_rejects_unknown_field_and_bad_algo(tmp_path):
         TrainConfig.from_yaml(CONFIGS["ppo"], ["algo=dqn"])
     with pytest.raises(ValueError, match="total_timesteps"):
         TrainConfig.from_yaml(CONFIGS["ppo"], ["total_timesteps=0"])
+
+
+def _method(tmp_path, name: str, **fields) -> TrainConfig:
+    base = {
+        "name": name,
+        "env_id": "PneumoActuatorRandomized-v1",
+        "env_kwargs": {"episode_steps": 100, "max_episode_steps": 100},
+        "eval_env_kwargs": {"episode_steps": 100, "max_episode_steps": 100},
+        "n_envs": 2,
+        "total_timesteps": 256,
+        "eval_every": 256,
+        "eval_seeds": [10_000],
+        "checkpoint_every": 0,
+        "algo_kwargs": {"n_steps": 64, "batch_size": 64, "n_epochs": 1},
+        "out_dir": str(tmp_path),
+        "progress_bar": False,
+    }
+    for key, value in fields.items():
+        if isinstance(value, dict) and isinstance(base.get(key), dict):
+            base[key] = {**base[key], **value}
+        else:
+            base[key] = value
+    return TrainConfig.from_dict(base)
+
+
+METHODS = {
+    "native_vec_env": {"vec_env": "native"},
+    "recurrent_ppo": {"algo": "recurrent_ppo"},
+    "asymmetric_critic": {
+        "asymmetric_critic": True,
+        "env_kwargs": {"privileged": True},
+        "eval_env_kwargs": {"privileged": True},
+    },
+    "residual_pct_reward": {
+        "residual": {"base": "fuzzy_i", "scale": 0.2},
+        "env_kwargs": {"error_weight": 100.0, "opening_weight": 2.0, "history": 2},
+        "eval_env_kwargs": {"error_weight": 100.0, "opening_weight": 2.0, "history": 2},
+    },
+}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("method", sorted(METHODS))
+def test_short_run_of_each_method_saves_loads_and_reproduces(method, tmp_path):
+    """Each training method of issue 'Agents that generalise': a short run saves; the loaded
+    agent (through the same loader the evaluation uses) reproduces the run's own actions and a
+    second run with the same seed gives the same policy."""
+    import gymnasium as gym
+
+    from agents.policy import load_agent
+
+    run = train(_method(tmp_path, f"{method}_a", **METHODS[method]))
+    twin = train(_method(tmp_path, f"{method}_b", **METHODS[method]))
+    kwargs = {"episode_steps": 50, "max_episode_steps": 50, **METHODS[method].get("env_kwargs", {})}
+    actions = []
+    for folder in (run, run, twin):
+        policy = load_agent(str(folder))
+        env = gym.make("PneumoActuatorRandomized-v1", **kwargs)
+        policy.bind(env)
+        policy.reset()
+        obs, _ = env.reset(seed=3)
+        state, start, acts = None, np.ones(1, bool), []
+        for _ in range(30):
+            a, state = policy.predict(obs, state, start, True)
+            start = np.zeros(1, bool)
+            obs, *_ = env.step(a)
+            acts.append(np.asarray(a).copy())
+        actions.append(np.array(acts))
+    np.testing.assert_array_equal(actions[0], actions[1])  # loading twice: the same agent
+    np.testing.assert_array_equal(actions[0], actions[2])  # same seed: the same training
+    prov = __import__("yaml").safe_load((run / "config.yaml").read_text())["_provenance"]
+    assert prov["plant_version"] == "v1" and prov["git_revision"] and prov["package_version"]
+
+
+@pytest.mark.slow
+def test_asymmetric_actor_ignores_the_privileged_entries(tmp_path):
+    from stable_baselines3 import PPO
+
+    from agents.export import actor_from_sb3
+
+    run = train(_method(tmp_path, "asym", **METHODS["asymmetric_critic"]))
+    model = PPO.load(run / "model.zip", device="cpu")
+    rng = np.random.default_rng(0)
+    space = model.observation_space
+    obs = rng.uniform(space.low, space.high, (200, space.shape[0])).astype(np.float32)
+    other = obs.copy()
+    other[:, -7:] = rng.uniform(space.low[-7:], space.high[-7:], (200, 7))  # privileged
+    a, _ = model.predict(obs, deterministic=True)
+    b, _ = model.predict(other, deterministic=True)
+    np.testing.assert_array_equal(a, b)
+    actor = actor_from_sb3(model)
+    np.testing.assert_allclose(actor.predict(obs)[0], a, atol=1e-5)
+    np.testing.assert_array_equal(actor.predict(obs)[0], actor.predict(other)[0])
