@@ -21,6 +21,7 @@ design (see :data:`CONTROLLERS`).
 
 from __future__ import annotations
 
+import warnings
 from importlib import resources
 from importlib.resources.abc import Traversable
 from pathlib import Path
@@ -36,6 +37,7 @@ from baselines.resistance_feedforward import (
     ResistanceFeedforwardConfig,
     ResistanceFeedforwardController,
 )
+from pneumo_env.params import LATEST_PLANT_VERSION
 
 TUNED_DIR = "configs"
 """Folder of the tuned configs inside the ``baselines`` package (package data)."""
@@ -86,6 +88,33 @@ def tuned_config_file(name: str) -> Traversable | None:
     return None if tuned is None else tuned_dir().joinpath(tuned)
 
 
+class PlantVersionWarning(UserWarning):
+    """A controller config was tuned for another nominal plant than the latest (or for an
+    unknown one): its gains and feedforward may not fit the ``-v1`` envs."""
+
+
+def check_plant_version(name: str, data: dict[str, Any]) -> None:
+    """Warn if config ``data`` (read from YAML; ``name`` says which) was not tuned for
+    :data:`~pneumo_env.params.LATEST_PLANT_VERSION`.
+
+    Warns:
+        PlantVersionWarning: ``data["plant_version"]`` is another version, or is missing.
+    """
+    version = data.get("plant_version")
+    if version == LATEST_PLANT_VERSION:
+        return
+    if version is None:
+        msg = f"{name} has no plant_version: the plant it was tuned for is unknown"
+    else:
+        msg = f"{name} was tuned for plant {version!r}"
+    warnings.warn(
+        f"{msg}, not the latest nominal plant {LATEST_PLANT_VERSION!r} (the -"
+        f"{LATEST_PLANT_VERSION} envs); retune it with scripts/tune_baselines.py",
+        PlantVersionWarning,
+        stacklevel=3,
+    )
+
+
 def make_config(name: str, config: Any = None) -> Any:
     """The config dataclass of controller ``name`` (see :func:`make_policy`).
 
@@ -97,6 +126,7 @@ def make_config(name: str, config: Any = None) -> Any:
     config_cls = CONTROLLERS[name].config
     if isinstance(config, config_cls):
         return config
+    source = None
     if config is None:
         if file is None:
             config = {}
@@ -106,14 +136,17 @@ def make_config(name: str, config: Any = None) -> Any:
                 "the installation is incomplete)"
             )
         else:
-            config = load_yaml(file)
+            config, source = load_yaml(file), str(file)
     elif isinstance(config, (str, Path)):
-        config = load_yaml(config)
+        config, source = load_yaml(config), str(config)
     if not isinstance(config, dict):
         raise ValueError(f"config={config!r} must be a {config_cls.__name__}, mapping or path")
     config = dict(config)
+    if source is not None or "plant_version" in config:  # a mapping: only if it says
+        check_plant_version(source or f"{name} config mapping", config)
     config.pop("controller", None)
     config.pop("tuning", None)
+    config.pop("plant_version", None)
     return config_from_dict(config_cls, config)
 
 
