@@ -9,9 +9,9 @@ Every combination of the ``--grid`` values and the ``--seeds`` is one trial: the
 those overrides, trained by :func:`agents.train.train` (the same code path as
 ``python -m agents.train``), named ``<name>__<key>=<value>..._s<seed>`` and written under the
 config's ``out_dir`` (``runs/``). A grid key is a top-level :class:`~agents.train.TrainConfig`
-field or ``env_kwargs.<option>`` / ``algo_kwargs.<option>``; ``opening_weight`` is short for
-``env_kwargs.opening_weight`` (each value is one point of the error-against-openings Pareto
-curve). Without ``--ray`` the trials run one after the other in this process; with ``--ray``
+field or ``env_kwargs.<option>`` / ``algo_kwargs.<option>``; ``opening_weight`` sets
+``env_kwargs.opening_weight`` and ``eval_env_kwargs.opening_weight`` (each value is one point of
+the error-against-openings Pareto curve). Without ``--ray`` the trials run one after the other in this process; with ``--ray``
 each trial is a Ray Tune trial on a local instance, with ``--ray-address`` on a cluster.
 A trial depends only on its config, so the runs are the same whichever backend ran them
 (``tests/agents/test_sweep.py``). The sweep writes ``<out_dir>/<sweep name>.sweep.json``:
@@ -28,7 +28,9 @@ from typing import Any
 
 import yaml
 
-SHORTHANDS = {"opening_weight": "env_kwargs.opening_weight"}
+SHORTHANDS = {"opening_weight": ("env_kwargs.opening_weight", "eval_env_kwargs.opening_weight")}
+"""Grid keys that set several fields: the opening weight of the training and of the held-out
+evaluation env (the learning curve and the best model then use the trial's own reward)."""
 
 
 def parse_grid(items: list[str]) -> dict[str, list[Any]]:
@@ -38,12 +40,16 @@ def parse_grid(items: list[str]) -> dict[str, list[Any]]:
         key, sep, values = item.partition("=")
         if not sep or not values:
             raise ValueError(f"--grid expects key=v1,v2,..., got {item!r}")
-        grid[SHORTHANDS.get(key, key)] = [yaml.safe_load(v) for v in values.split(",")]
+        grid[key] = [yaml.safe_load(v) for v in values.split(",")]
     return grid
 
 
 def apply_override(data: dict[str, Any], key: str, value: Any) -> None:
-    """Set ``key`` (``field`` or ``field.option``) in a config mapping."""
+    """Set ``key`` (``field``, ``field.option`` or a :data:`SHORTHANDS` key) in a mapping."""
+    if key in SHORTHANDS:
+        for target in SHORTHANDS[key]:
+            apply_override(data, target, value)
+        return
     head, _, tail = key.partition(".")
     if tail:
         sub = dict(data.get(head) or {})

@@ -32,8 +32,9 @@ def _base(out_dir) -> dict:
 
 def test_grid_and_trial_names() -> None:
     grid = parse_grid(["opening_weight=0.01,0.05", "algo_kwargs.gamma=0.99"])
-    assert grid == {"env_kwargs.opening_weight": [0.01, 0.05], "algo_kwargs.gamma": [0.99]}
+    assert grid == {"opening_weight": [0.01, 0.05], "algo_kwargs.gamma": [0.99]}
     trials = trial_configs({"name": "x", "env_kwargs": {"history": 2}}, grid, [1, 2])
+    assert trials[0]["eval_env_kwargs"] == {"opening_weight": 0.01}
     assert [t["name"] for t in trials] == [
         "x__opening_weight=0.01_gamma=0.99_s1", "x__opening_weight=0.01_gamma=0.99_s2",
         "x__opening_weight=0.05_gamma=0.99_s1", "x__opening_weight=0.05_gamma=0.99_s2",
