@@ -11,8 +11,9 @@ those overrides, trained by :func:`agents.train.train` (the same code path as
 config's ``out_dir`` (``runs/``). A grid key is a top-level :class:`~agents.train.TrainConfig`
 field or ``env_kwargs.<option>`` / ``algo_kwargs.<option>``; ``opening_weight`` sets
 ``env_kwargs.opening_weight`` and ``eval_env_kwargs.opening_weight`` (each value is one point of
-the error-against-openings Pareto curve). Without ``--ray`` the trials run one after the other in this process; with ``--ray``
-each trial is a Ray Tune trial on a local instance, with ``--ray-address`` on a cluster.
+the error-against-openings Pareto curve). Without ``--ray`` the trials run one after the other
+in this process; with ``--ray`` each trial is a Ray Tune trial on a local instance, with
+``--ray-address`` on a cluster.
 A trial depends only on its config, so the runs are the same whichever backend ran them
 (``tests/agents/test_sweep.py``). The sweep writes ``<out_dir>/<sweep name>.sweep.json``:
 one row per trial with its overrides and its final held-out evaluation.
