@@ -97,7 +97,12 @@ def _tune_trainable(config: dict[str, Any]) -> None:  # pragma: no cover - runs 
 def run_sweep(
     trials: list[dict[str, Any]], *, ray: bool = False, address: str | None = None
 ) -> list[dict[str, Any]]:
-    """Run the trials locally (in order) or as Ray Tune trials; rows in trial order."""
+    """Run the trials locally (in order) or as Ray Tune trials; rows in trial order.
+
+    Each trial's ``out_dir`` is made absolute first: Ray Tune runs a trial in a working
+    folder of its own, where a relative ``runs`` would not be this ``runs``.
+    """
+    trials = [{**t, "out_dir": str(Path(t.get("out_dir", "runs")).resolve())} for t in trials]
     if not ray:
         return [run_trial(t) for t in trials]
     from ray import tune

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -45,16 +46,18 @@ def test_grid_and_trial_names() -> None:
 
 
 @pytest.mark.slow
-def test_ray_sweep_of_two_trials_equals_local(tmp_path) -> None:
+def test_ray_sweep_of_two_trials_equals_local(tmp_path, monkeypatch) -> None:
     ray = pytest.importorskip("ray", reason="the [scale] extra (Ray) is not installed")
     from stable_baselines3 import PPO
 
     grid = parse_grid(["opening_weight=0.01,0.05"])
     local = run_sweep(trial_configs(_base(tmp_path / "local"), grid, [3]))
+    monkeypatch.chdir(tmp_path)  # a relative out_dir must land here, not in Ray's trial folder
     try:
-        remote = run_sweep(trial_configs(_base(tmp_path / "ray"), grid, [3]), ray=True)
+        remote = run_sweep(trial_configs(_base("ray"), grid, [3]), ray=True)
     finally:
         ray.shutdown()
+    assert all(Path(r["run_dir"]).parent == tmp_path / "ray" for r in remote)
     obs = np.random.default_rng(0).uniform(-0.2, 1.2, (64, 4)).astype(np.float32)
     for a, b in zip(local, remote, strict=True):
         assert a["name"] == b["name"] and a["return_mean"] == b["return_mean"]
