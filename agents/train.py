@@ -30,6 +30,7 @@ from pneumo_env.cliutil import ArgumentParser, cli_main, user_input
 from pneumo_env.errors import UserError
 from pneumo_env.files import atomic_path, ensure_writable_dir, savefig, write_text
 from pneumo_env.loading import from_mapping, read_mapping
+from pneumo_env.provenance import git_revision, package_version
 from pneumo_env.validation import check_bool, check_choice, check_int, check_str
 
 ALGOS = ("ppo", "sac", "recurrent_ppo")
@@ -248,26 +249,6 @@ def _plant_version(cfg: TrainConfig) -> str:
     return cfg.env_id.rsplit("-", 1)[-1]
 
 
-def _package_version() -> str:
-    from importlib.metadata import PackageNotFoundError, version
-
-    try:
-        return version("pneumo-env")
-    except PackageNotFoundError:  # pragma: no cover - a bare checkout on sys.path
-        return "unknown"
-
-
-def _git_revision() -> str:
-    import subprocess
-
-    try:
-        out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True,
-                             cwd=Path(__file__).parent, timeout=5)  # fmt: skip
-        return out.stdout.strip() or "unknown"
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
-
-
 def check_envs(cfg: TrainConfig) -> None:
     """Build the training and the evaluation env once, so that a bad env ID or option fails
     before training starts.
@@ -410,8 +391,8 @@ def train(cfg: TrainConfig) -> Path:
     resolved = dataclasses.asdict(cfg)
     resolved["_provenance"] = {
         "plant_version": _plant_version(cfg),
-        "package_version": _package_version(),
-        "git_revision": _git_revision(),
+        "package_version": package_version(),
+        "git_revision": git_revision(),
         "train_wall_s": round(wall, 1),
         "num_timesteps": int(model.num_timesteps),
         "stable_baselines3": str(stable_baselines3.__version__),

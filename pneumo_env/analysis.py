@@ -25,7 +25,7 @@ def _valve_index(valve: str) -> int:
     return VALVES.index(valve)
 
 
-def _fixed_pressure_plant(params: PlantParams, pressure_pa: float) -> Plant:
+def fixed_pressure_plant(params: PlantParams, pressure_pa: float) -> Plant:
     """A plant whose cylinder pressure cannot change: an effectively infinite volume.
 
     The piston is held at x = 0 by a huge static friction; the valves see the
@@ -48,7 +48,7 @@ def openings_per_period(
 ) -> float:
     """Mean openings per period of one valve at a fixed cylinder pressure, after settling."""
     k = _valve_index(valve)
-    plant = _fixed_pressure_plant(params, pressure_pa)
+    plant = fixed_pressure_plant(params, pressure_pa)
     duties = (duty, 0.0) if k == 0 else (0.0, duty)
     plant.step(*duties)
     n = 0
@@ -180,7 +180,7 @@ def pulse_steps(
 def open_time_after_edge(params: PlantParams, valve: str, duty: float, pressure_pa: float) -> float:
     """Time [s] the plunger stays above its open threshold after the falling PWM edge (5.7)."""
     k = _valve_index(valve)
-    plant = _fixed_pressure_plant(params, pressure_pa)
+    plant = fixed_pressure_plant(params, pressure_pa)
     duties = (duty, 0.0) if k == 0 else (0.0, duty)
     plant.step(*duties)
     tr = plant.step(*duties, trace=True).trace
@@ -217,7 +217,7 @@ def opens_within(
     its re-close limit (5.1) still counts, so it can be bisected at any pressure.
     """
     k = _valve_index(valve)
-    plant = _fixed_pressure_plant(params, pressure_pa)
+    plant = fixed_pressure_plant(params, pressure_pa)
     duties = (duty, 0.0) if k == 0 else (0.0, duty)
     return any(plant.step(*duties).openings[k] > 0 for _ in range(periods))
 

@@ -26,26 +26,17 @@ from pathlib import Path
 
 import numpy as np
 
+from pneumo_env.files import read_text
+
 TIME_COLUMN = "time_s"
-_BOM = "\ufeff"
 _TIME_TOLERANCE_S = 1e-9
 """Slack on the file's last time when checking that it covers the episode [s]."""
 
 
 def _read_text(path: Path) -> str:
-    try:
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise ValueError(f"profile {path}: cannot be read ({exc.strerror})") from None
-    if b"\x00" in raw:
-        raise ValueError(f"profile {path}: binary content (NUL byte at offset {raw.index(0)})")
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise ValueError(
-            f"profile {path}: not UTF-8 text (byte {raw[exc.start]:#04x} at offset {exc.start})"
-        ) from None
-    return text.removeprefix(_BOM)
+    """The file's text (:func:`pneumo_env.files.read_text`: binary and non-UTF-8 content and
+    unreadable files raise a ``UserError`` naming the file; a leading BOM is dropped)."""
+    return read_text(path, "reference profile (CSV)")
 
 
 def _number(path: Path, row: int, column: str, cell: str) -> float:

@@ -23,10 +23,11 @@ import math
 import numpy as np
 
 from pneumo_env import analysis as A
+from pneumo_env.analysis import fixed_pressure_plant
 from pneumo_env.params import MU_0, PlantParams
 from pneumo_env.physics import layout as L
 from pneumo_env.physics.energy import audit_period, magnetic_energy
-from pneumo_env.plant import Plant, rest_state
+from pneumo_env.plant import rest_state
 
 
 def with_coil(params: PlantParams, **changes) -> PlantParams:
@@ -52,20 +53,6 @@ def pressures(params: PlantParams) -> dict[str, float]:
         c.spring_preload_n + c.spring_rate_n_per_m * c.stroke_m
     ) / (c.piston_area_m2)
     return {"x = 0": params.rest_pressure_pa, "full stroke": full}
-
-
-def fixed_pressure_plant(params: PlantParams, pressure_pa: float) -> Plant:
-    """A plant whose cylinder pressure cannot change (huge volume, piston held at x = 0)."""
-    cyl = dataclasses.replace(
-        params.cylinder,
-        dead_volume_m3=1e6,
-        spring_preload_n=0.0,
-        static_friction_n=1e9,
-        coulomb_friction_n=0.0,
-    )
-    plant = Plant(params.replace(cylinder=cyl))
-    plant.reset(rest_state(plant.params, 0.0, pressure_pa))
-    return plant
 
 
 def back_emf(params: PlantParams, k: int, i: np.ndarray, x: np.ndarray, v: np.ndarray):

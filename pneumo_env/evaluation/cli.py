@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import subprocess
 import sys
 import time
 import warnings
@@ -34,6 +33,7 @@ from typing import Any
 from pneumo_env.cliutil import ArgumentParser, cli_main, int_at_least, non_negative_int, user_input
 from pneumo_env.errors import UserError
 from pneumo_env.files import ensure_writable_dir, write_text
+from pneumo_env.provenance import git_revision, package_version
 
 CLASSIC = ("pid", "fuzzy_i", "p_feedforward", "gain_scheduled", "resistance_feedforward")
 """The default policies: the thesis's controllers and the beyond-the-thesis ones (the oracle is
@@ -129,15 +129,6 @@ def plant_spec(item: str) -> str:
     return item
 
 
-def _git_revision() -> str:
-    try:
-        out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True,
-                             cwd=Path(__file__).parent, timeout=5)  # fmt: skip
-        return out.stdout.strip() or "unknown"
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
-
-
 def _describe(policies: list[str]) -> dict[str, Any]:
     """Every policy's resolved config (raises a UserError for a name that does not resolve)."""
     from pneumo_env.policies import make_policy
@@ -152,8 +143,6 @@ def _describe(policies: list[str]) -> dict[str, Any]:
 
 @cli_main("pneumo-env evaluate")
 def main(argv: list[str] | None = None) -> int:
-    from importlib.metadata import PackageNotFoundError, version
-
     from pneumo_env.benchmark import split_of
     from pneumo_env.evaluation.scoreboard import write_report
     from pneumo_env.evaluation.suite import Job, run_jobs, suite_jobs
@@ -200,10 +189,6 @@ def main(argv: list[str] | None = None) -> int:
         p for p in args.policies if p not in candidates
     ]  # fmt: skip
     command = "pneumo-env evaluate " + " ".join(argv if argv is not None else sys.argv[1:])
-    try:
-        package_version = version("pneumo-env")
-    except PackageNotFoundError:  # pragma: no cover - a bare checkout on sys.path
-        package_version = "unknown"
     meta = (f"`{command}` — {len(rows)} episodes, {sum(r['steps'] for r in rows):,} PWM "
             f"periods, plant {args.plant_version}, {time.time() - started:.0f} s wall")  # fmt: skip
     paths = write_report(rows, out, candidates=candidates, baselines=baselines, meta=meta)
@@ -214,8 +199,8 @@ def main(argv: list[str] | None = None) -> int:
         "plant_sets": plants,
         "seeds": sorted({r["seed"] for r in rows}),
         "plant_version": args.plant_version,
-        "package_version": package_version,
-        "git_revision": _git_revision(),
+        "package_version": package_version(),
+        "git_revision": git_revision(),
         "policies": described,
         "wall_time_s": round(time.time() - started, 1),
         "cpu_s": round(sum(r["cpu_s_per_seed"] for r in rows), 1),

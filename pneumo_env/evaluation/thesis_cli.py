@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -31,6 +30,7 @@ from pneumo_env.cliutil import (
 from pneumo_env.errors import UserError
 from pneumo_env.evaluation import plots, scenarios, tables
 from pneumo_env.files import ensure_writable_dir, write_text
+from pneumo_env.provenance import git_revision
 
 DEFAULT_POLICIES = ("pid", "fuzzy_i", "p_feedforward", "gain_scheduled", "resistance_feedforward")
 SCENARIOS = ("driving", "randomized", "steps", "robustness")
@@ -106,15 +106,6 @@ def _policies(names: list[str], overrides: list[str]) -> list[Any]:
     return out
 
 
-def _git_revision() -> str:
-    try:
-        out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True,
-                             cwd=Path(__file__).parent, timeout=5)  # fmt: skip
-        return out.stdout.strip() or "unknown"
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
-
-
 @cli_main("pneumo-env thesis")
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
@@ -181,7 +172,7 @@ def main(argv: list[str] | None = None) -> int:
     text = "# Evaluation\n\n`" + command + "`\n\n" + "\n".join(sections)
     write_text(out / "table.md", text)
     record = {"argv": list(argv if argv is not None else sys.argv[1:]), "command": command,
-              "seeds": args.seeds, "git_revision": _git_revision(),
+              "seeds": args.seeds, "git_revision": git_revision(),
               "policies": [p.describe() for p in policies],
               "wall_time_s": time.time() - started}  # fmt: skip
     write_text(out / "run.json", json.dumps(record, indent=2, default=str))

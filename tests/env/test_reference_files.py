@@ -37,8 +37,8 @@ def test_a_utf8_byte_order_mark_is_accepted(tmp_path) -> None:
 @pytest.mark.parametrize(
     ("content", "message"),
     [
-        (b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR", "binary content (NUL byte at offset 8)"),
-        (b"time_s,reference\n0,\xe90.5\n", "not UTF-8 text (byte 0xe9 at offset 19)"),
+        (b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR", "binary file (contains NUL bytes)"),
+        (b"time_s,reference\n0,\xe90.5\n", "not a UTF-8 text file (byte 0xe9 at offset 19)"),
         ("", "empty"),
         ("time_s,reference\n", "no data rows"),
         ("time_s,level\n0,0.5\n", "row 1: no column 'reference'; columns: ['time_s', 'level']"),
@@ -61,7 +61,7 @@ def test_bad_files_name_the_file_row_and_column(tmp_path, content, message) -> N
 
 
 def test_missing_file_is_a_clear_error(tmp_path) -> None:
-    with pytest.raises(ValueError, match="missing.csv: cannot be read"):
+    with pytest.raises(ValueError, match="missing.csv: cannot read the reference profile"):
         load_profile(tmp_path / "missing.csv")
 
 

@@ -15,6 +15,7 @@ import math
 import numpy as np
 import pytest
 
+from pneumo_env.analysis import fixed_pressure_plant
 from pneumo_env.params import MU_0, PlantParams, plant_params
 from pneumo_env.physics import layout as L
 from pneumo_env.physics.energy import audit_period, magnetic_energy, plunger_energy
@@ -37,15 +38,8 @@ EC_LEAK = with_coil(NOMINAL, coil_model="energy_consistent", leakage_inductance_
 
 def fixed_pressure(params: PlantParams, pressure_pa: float) -> tuple[PlantParams, np.ndarray]:
     """Params and rest state with a cylinder pressure that cannot change (huge volume, held)."""
-    cyl = dataclasses.replace(
-        params.cylinder,
-        dead_volume_m3=1e6,
-        spring_preload_n=0.0,
-        static_friction_n=1e9,
-        coulomb_friction_n=0.0,
-    )
-    pp = params.replace(cylinder=cyl)
-    return pp, rest_state(pp, 0.0, pressure_pa)
+    plant = fixed_pressure_plant(params, pressure_pa)
+    return plant.params, plant.state.copy()
 
 
 # ----------------------------------------------------------------------- the law itself
