@@ -13,10 +13,14 @@ name                       controller                                      thesi
 
 ``make_policy(name, config)`` builds one from a config dataclass, a mapping, a YAML path or
 (None) the tuned file ``configs/baselines/<name>.yaml`` if it exists, else the defaults.
+A config loaded from YAML says which nominal plant it was tuned for (``plant_version``); one
+tuned for another plant than the latest, or saying none, makes it warn with a
+:class:`PlantVersionWarning` (:func:`check_plant_version`).
 """
 
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -30,6 +34,7 @@ from baselines.resistance_feedforward import (
     ResistanceFeedforwardConfig,
     ResistanceFeedforwardController,
 )
+from pneumo_env.params import LATEST_PLANT_VERSION
 
 CONTROLLERS: dict[str, tuple[type, type]] = {
     "pid": (PIDController, PIDConfig),
@@ -47,6 +52,33 @@ def tuned_config_path(name: str) -> Path:
     return CONFIG_DIR / f"{name}.yaml"
 
 
+class PlantVersionWarning(UserWarning):
+    """A controller config was tuned for another nominal plant than the latest (or for an
+    unknown one): its gains and feedforward may not fit the ``-v1`` envs."""
+
+
+def check_plant_version(name: str, data: dict[str, Any]) -> None:
+    """Warn if config ``data`` (read from YAML; ``name`` says which) was not tuned for
+    :data:`~pneumo_env.params.LATEST_PLANT_VERSION`.
+
+    Warns:
+        PlantVersionWarning: ``data["plant_version"]`` is another version, or is missing.
+    """
+    version = data.get("plant_version")
+    if version == LATEST_PLANT_VERSION:
+        return
+    if version is None:
+        msg = f"{name} has no plant_version: the plant it was tuned for is unknown"
+    else:
+        msg = f"{name} was tuned for plant {version!r}"
+    warnings.warn(
+        f"{msg}, not the latest nominal plant {LATEST_PLANT_VERSION!r} (the -"
+        f"{LATEST_PLANT_VERSION} envs); retune it with scripts/tune_baselines.py",
+        PlantVersionWarning,
+        stacklevel=3,
+    )
+
+
 def make_config(name: str, config: Any = None) -> Any:
     """The config dataclass of controller ``name`` (see :func:`make_policy`)."""
     if name not in CONTROLLERS:
@@ -54,16 +86,20 @@ def make_config(name: str, config: Any = None) -> Any:
     _, config_cls = CONTROLLERS[name]
     if isinstance(config, config_cls):
         return config
+    source = None
     if config is None:
         path = tuned_config_path(name)
-        config = load_yaml(path) if path.exists() else {}
+        config, source = (load_yaml(path), str(path)) if path.exists() else ({}, None)
     elif isinstance(config, (str, Path)):
-        config = load_yaml(config)
+        config, source = load_yaml(config), str(config)
     if not isinstance(config, dict):
         raise ValueError(f"config={config!r} must be a {config_cls.__name__}, mapping or path")
     config = dict(config)
+    if source is not None or "plant_version" in config:  # a mapping: only if it says
+        check_plant_version(source or f"{name} config mapping", config)
     config.pop("controller", None)
     config.pop("tuning", None)
+    config.pop("plant_version", None)
     return config_from_dict(config_cls, config)
 
 
@@ -86,8 +122,10 @@ __all__ = [
     "PFeedforwardController",
     "PIDConfig",
     "PIDController",
+    "PlantVersionWarning",
     "ResistanceFeedforwardConfig",
     "ResistanceFeedforwardController",
+    "check_plant_version",
     "make_config",
     "make_policy",
 ]

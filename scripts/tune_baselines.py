@@ -1,36 +1,120 @@
-"""Tune a classic controller on the nominal plant by seeded random search.
+"""Tune a classic controller on a nominal plant by seeded random search, on TRAIN references.
 
-The tuning reference is a *different* synthetic driving case than the one evaluated
-(``synthesize_driving_case(seed=1)``, first ``--duration`` s), so the tuned numbers are not
-fitted to the evaluation cycle. Objective (lower is better):
+The tuning references are fixed members of the TRAIN split of the benchmark's reference
+families (:data:`TUNING_REFERENCES`, docs/references.md): the benchmark evaluates on TEST
+seeds 1000-1999, so nothing tuned here has seen an evaluated reference, and the script refuses
+a TEST member (:func:`check_references`). Each reference runs from rest at its first value on
+``PneumoDrivingCase-<plant version>``. Objective (lower is better):
 
-    J = mean relative error (4.1) [%] + w · openings per second      (w = --opening-weight)
+    J = Σ_i T_i·MRE_i / Σ_i T_i + w · Σ_i openings_i / Σ_i T_i      (w = --opening-weight)
+
+with MRE_i the mean relative error (4.1) [%] of reference i (normalised by its own largest
+value), T_i its duration [s]: the duration-weighted mean error plus w times the openings per
+second over all references. The P + feedforward family takes its identified (not tuned) curves
+and resistance slopes from ``--feedforward`` (identified on the same plant version).
 
 Usage::
 
-    python scripts/tune_baselines.py pid --samples 80 --seed 0
+    python scripts/tune_baselines.py pid --samples 100 --refine 30 --seed 0
 
-writes ``configs/baselines/<controller>.yaml`` with the best config and a ``tuning:``
-record (seed, samples, objective, score, reference).
+writes ``configs/baselines/<controller>.yaml`` with the best config, its ``plant_version``
+and a ``tuning:`` record (command, seed, samples, references, objective, plant version).
+With ``--samples 0 --refine 0`` and no slope grid the ``--start`` config is only evaluated
+(and completed with the identified fields): that is how ``resistance_feedforward.yaml`` is
+derived from ``gain_scheduled.yaml``.
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
+import json
 import sys
+import warnings
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import yaml
 
 from baselines import CONTROLLERS, make_config
+from pneumo_env.benchmark import get_family, split_of
 from pneumo_env.evaluation.metrics import mean_relative_error
 from pneumo_env.evaluation.runner import run_episode
-from pneumo_env.references import synthesize_driving_case
+from pneumo_env.evaluation.scenarios import cycle_metrics
+from pneumo_env.params import LATEST_PLANT_VERSION, PLANT_VERSIONS
 
 CONFIG_DIR = Path(__file__).resolve().parent.parent / "configs" / "baselines"
+FEEDFORWARD_FILE = CONFIG_DIR / "feedforward_nominal.yaml"
+DT_S = 0.02
+"""Reference sample time = PWM period of the nominal plant [s]."""
+
+
+class TuningReference(NamedTuple):
+    """One tuning reference: member ``seed`` of ``family``, its first ``duration_s`` seconds."""
+
+    family: str
+    seed: int
+    duration_s: float
+
+    def __str__(self) -> str:
+        return f"{self.family}:{self.seed}:{self.duration_s:g}"
+
+
+TUNING_REFERENCES = (
+    TuningReference("driving_thesis", 10_000, 600.0),
+    TuningReference("driving_smooth", 10_000, 600.0),
+    TuningReference("step_ladder", 10_000, 60.0),
+    TuningReference("slow_ramps", 10_000, 60.0),
+    TuningReference("sine", 10_000, 60.0),
+    TuningReference("chirp", 10_000, 60.0),
+    TuningReference("random_walk", 10_000, 60.0),
+    TuningReference("end_stop_holds", 10_000, 60.0),
+)
+"""The default tuning set: TRAIN member 10,000 of every family, the two driving families over
+600 s, the six test-signal families over their first 60 s (1560 s in all, about 1.5 s of CPU per
+candidate on one core; the driving families take 77 % of the time, as they take two thirds of
+the benchmark suite)."""
+
+
+def parse_reference(text: str) -> TuningReference:
+    """``family:seed:duration_s`` (argparse type)."""
+    try:
+        family, seed, duration = text.split(":")
+        ref = TuningReference(family, int(seed), float(duration))
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(
+            f"reference {text!r} must be family:seed:duration_s, e.g. chirp:10000:60"
+        ) from exc
+    get_family(ref.family)  # unknown family: ValueError listing the valid ones
+    return ref
+
+
+def check_references(references: tuple[TuningReference, ...]) -> None:
+    """Refuse TEST members; warn about members in neither split.
+
+    Raises:
+        ValueError: a reference is a TEST member (the benchmark evaluates those).
+    """
+    for ref in references:
+        split = split_of(ref.family, ref.seed)
+        if split == "test":
+            raise ValueError(
+                f"tuning reference {ref} is a TEST member of {ref.family!r} (seeds 1000-1999, "
+                "evaluated by the benchmark): tune on TRAIN seeds (10,000 and up)"
+            )
+        if split is None:
+            warnings.warn(
+                f"tuning reference {ref} is in neither split of {ref.family!r}; TRAIN seeds "
+                "are 10,000 and up",
+                UserWarning,
+                stacklevel=2,
+            )
+
+
+def reference_samples(ref: TuningReference) -> np.ndarray:
+    """The first ``duration_s`` of the member, sampled every PWM period (n + 1 samples)."""
+    return get_family(ref.family).reference(ref.seed, round(ref.duration_s / DT_S) + 1, DT_S)
 
 
 def _integral(rng: np.random.Generator) -> dict[str, float]:
@@ -95,6 +179,35 @@ FIXED = frozenset(
     )
 )
 """Identified (not tuned) fields the local search leaves alone."""
+IDENTIFIED = {
+    "p_feedforward": ("supply_feedforward", "exhaust_feedforward"),
+    "gain_scheduled": ("supply_feedforward", "exhaust_feedforward"),
+    "resistance_feedforward": (
+        "supply_feedforward",
+        "exhaust_feedforward",
+        "resistance_slope_supply",
+        "resistance_slope_exhaust",
+    ),
+}
+"""Fields each controller takes from the identification file (``--feedforward``)."""
+
+
+def identified_fields(name: str, path: Path, plant_version: str) -> dict[str, Any]:
+    """The identified fields of controller ``name`` from ``path``, checked against the plant.
+
+    Raises:
+        ValueError: the file was identified on another plant version (or says none).
+    """
+    if name not in IDENTIFIED:
+        return {}
+    data = yaml.safe_load(path.read_text())
+    if data.get("plant_version") != plant_version:
+        raise ValueError(
+            f"{path}: plant_version={data.get('plant_version')!r}, but tuning runs on plant "
+            f"{plant_version!r}; re-identify: python scripts/identify_feedforward.py "
+            f"--plant-version {plant_version}"
+        )
+    return {k: data[k] for k in IDENTIFIED[name]}
 
 
 def perturb(value: Any, rng: np.random.Generator, scale: float) -> Any:
@@ -111,19 +224,49 @@ def perturb(value: Any, rng: np.random.Generator, scale: float) -> Any:
     return value
 
 
-def score(name: str, config: Any, reference: np.ndarray, opening_weight: float) -> dict:
+def score_one(name: str, config: Any, reference: np.ndarray, env_id: str) -> dict[str, float]:
+    """(4.1) [%], openings and duration [s] of ``config`` on one reference."""
     policy = CONTROLLERS[name][0](config)
     tr = run_episode(
         policy,
-        "PneumoDrivingCase-v1",
+        env_id,
         n_steps=len(reference) - 1,
         env_kwargs=policy.env_kwargs,
-        reset_options={"reference": reference},
+        reset_options={"reference": reference, "initial_position": float(reference[0])},
     )
-    mre = 100 * mean_relative_error(tr.reference[1:], tr.position[1:])
-    rate = (tr.supply_openings.sum() + tr.exhaust_openings.sum()) / tr.time_s[-1]
-    return {"objective": float(mre + opening_weight * rate), "mean_rel_error_pct": float(mre),
-            "openings_per_s": float(rate)}  # fmt: skip
+    return {
+        "mean_rel_error_pct": 100 * mean_relative_error(tr.reference[1:], tr.position[1:]),
+        "openings": float(tr.supply_openings.sum() + tr.exhaust_openings.sum()),
+        "duration_s": float(tr.time_s[-1]),
+    }
+
+
+def score(
+    name: str,
+    config: Any,
+    references: dict[TuningReference, np.ndarray],
+    opening_weight: float,
+    env_id: str,
+) -> dict[str, Any]:
+    """Objective J (module docstring) and its parts over all ``references``."""
+    parts = {str(ref): score_one(name, config, r, env_id) for ref, r in references.items()}
+    total_s = sum(p["duration_s"] for p in parts.values())
+    mre = sum(p["mean_rel_error_pct"] * p["duration_s"] for p in parts.values()) / total_s
+    rate = sum(p["openings"] for p in parts.values()) / total_s
+    per_reference = {
+        k: {"mean_rel_error_pct": p["mean_rel_error_pct"], "openings": int(p["openings"])}
+        for k, p in parts.items()
+    }
+    return {
+        "objective": float(mre + opening_weight * rate),
+        "mean_rel_error_pct": float(mre),
+        "openings_per_s": float(rate),
+        "per_reference": per_reference,
+    }
+
+
+def _brief(s: dict[str, Any]) -> dict[str, float]:
+    return {k: round(s[k], 5) for k in ("objective", "mean_rel_error_pct", "openings_per_s")}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -131,7 +274,6 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("controller", choices=sorted(CONTROLLERS))
     p.add_argument("--samples", type=int, default=80)
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--duration", type=float, default=600.0, help="tuning cycle length [s]")
     p.add_argument("--refine", type=int, default=0, help="local perturbations of the best")
     p.add_argument(
         "--slope-grid",
@@ -142,70 +284,147 @@ def main(argv: list[str] | None = None) -> int:
     )
     p.add_argument("--start", type=Path, default=None, help="YAML config to start from")
     p.add_argument("--opening-weight", type=float, default=0.05)
+    p.add_argument(
+        "--plant-version",
+        choices=PLANT_VERSIONS,
+        default=LATEST_PLANT_VERSION,
+        help="nominal plant to tune on (env PneumoDrivingCase-<version>) (default: %(default)s)",
+    )
+    p.add_argument(
+        "--reference",
+        type=parse_reference,
+        action="append",
+        default=None,
+        metavar="FAMILY:SEED:DURATION_S",
+        help="tuning reference (repeatable; default: TUNING_REFERENCES); TEST seeds refused",
+    )
+    p.add_argument("--feedforward", type=Path, default=FEEDFORWARD_FILE,
+                   help="identified feedforward curves and resistance slopes")  # fmt: skip
     p.add_argument("--out", type=Path, default=None)
+    p.add_argument(
+        "--evaluate",
+        type=Path,
+        default=None,
+        metavar="YAML",
+        help="only score this config as it is (no search, nothing written)",
+    )
+    p.add_argument(
+        "--driving-case",
+        action="store_true",
+        help="with --evaluate: also run the 1800 s PneumoDrivingCase-<version>",
+    )
     args = p.parse_args(argv)
-    _, ref = synthesize_driving_case(seed=1, duration_s=args.duration, dt=0.02)
+    refs = tuple(args.reference or TUNING_REFERENCES)
+    try:
+        check_references(refs)
+    except ValueError as exc:
+        p.error(str(exc))
+    references = {ref: reference_samples(ref) for ref in refs}
+    env_id = f"PneumoDrivingCase-{args.plant_version}"
+    if args.evaluate is not None:
+        return evaluate(args, references, env_id)
+    fixed = identified_fields(args.controller, args.feedforward, args.plant_version)
     rng = np.random.default_rng(args.seed)
     start = {} if args.start is None else {
         k: v for k, v in yaml.safe_load(args.start.read_text()).items()
-        if k not in ("tuning", "identification")}  # fmt: skip
-    best_cfg = make_config(args.controller, start)
-    best = score(args.controller, best_cfg, ref, args.opening_weight)
-    print("default", best)
+        if k not in ("tuning", "identification", "plant_version")}  # fmt: skip
+    best_cfg = make_config(args.controller, start | fixed)
+    best = score(args.controller, best_cfg, references, args.opening_weight, env_id)
+    print("start", _brief(best), flush=True)
     for i in range(args.samples):
         try:
-            cfg = make_config(args.controller, sample(args.controller, rng))
+            cfg = make_config(args.controller, sample(args.controller, rng) | fixed)
         except ValueError as exc:
             print(i, "invalid", exc)
             continue
-        s = score(args.controller, cfg, ref, args.opening_weight)
+        s = score(args.controller, cfg, references, args.opening_weight, env_id)
         if s["objective"] < best["objective"]:
             best, best_cfg = s, cfg
-            print(i, "best", s, flush=True)
+            print(i, "best", _brief(s), flush=True)
     for a_sup in args.slope_grid or ():
         for a_exh in args.slope_grid:
             base = dataclasses.asdict(best_cfg)
             cfg = make_config(
                 args.controller, base | {"gain_slope_supply": a_sup, "gain_slope_exhaust": a_exh}
             )
-            s = score(args.controller, cfg, ref, args.opening_weight)
+            s = score(args.controller, cfg, references, args.opening_weight, env_id)
             if s["objective"] < best["objective"]:
                 best, best_cfg = s, cfg
-                print("slopes", a_sup, a_exh, "best", s, flush=True)
+                print("slopes", a_sup, a_exh, "best", _brief(s), flush=True)
     for i in range(args.refine):
         scale = 0.2 * (1.0 - i / max(1, args.refine)) + 0.03
         try:
             cfg = make_config(args.controller, perturb(dataclasses.asdict(best_cfg), rng, scale))
         except ValueError:
             continue
-        s = score(args.controller, cfg, ref, args.opening_weight)
+        s = score(args.controller, cfg, references, args.opening_weight, env_id)
         if s["objective"] < best["objective"]:
             best, best_cfg = s, cfg
-            print("refine", i, "best", s, flush=True)
-    data = dataclasses.asdict(best_cfg)
-    data["tuning"] = {"script": "scripts/tune_baselines.py", "seed": args.seed,
-                      "samples": args.samples, "refine": args.refine,
+            print("refine", i, "best", _brief(s), flush=True)
+    # The file holds 5-decimal values: score what is written, so the record reproduces.
+    best_cfg = make_config(args.controller, _plain(dataclasses.asdict(best_cfg)))
+    best = score(args.controller, best_cfg, references, args.opening_weight, env_id)
+    command = " ".join(
+        ["python scripts/tune_baselines.py", *(sys.argv[1:] if argv is None else argv)]
+    )
+    searched = args.samples > 0 or args.refine > 0 or bool(args.slope_grid)
+    data = {"plant_version": args.plant_version, **dataclasses.asdict(best_cfg)}
+    data["tuning"] = {"command": command, "script": "scripts/tune_baselines.py",
+                      "plant_version": args.plant_version, "env_id": env_id,
+                      "seed": args.seed, "samples": args.samples, "refine": args.refine,
                       "slope_grid": args.slope_grid,
-                      "start": str(args.start) if args.start else "defaults",
+                      "start": _repo_path(args.start) if args.start else "defaults",
+                      "identified": _repo_path(args.feedforward) if fixed else None,
                       "opening_weight": args.opening_weight,
-                      "reference": f"synthesize_driving_case(seed=1), first {args.duration:g} s",
+                      "references": [{"family": r.family, "seed": r.seed,
+                                      "split": split_of(r.family, r.seed),
+                                      "duration_s": r.duration_s} for r in refs],
                       **best}  # fmt: skip
     out = args.out or CONFIG_DIR / f"{args.controller}.yaml"
     with open(out, "w") as fh:
-        command = " ".join(["python scripts/tune_baselines.py", *(argv or sys.argv[1:])])
-        fh.write(f"# Tuned {args.controller} on the nominal plant: {command}\n")
-        yaml.safe_dump(_plain(data), fh, sort_keys=False)
-    print("wrote", out, best)
+        verb = "Tuned" if searched else "Evaluated (not tuned)"
+        fh.write(f"# {verb} {args.controller} on nominal plant {args.plant_version} "
+                 f"({env_id}), references {', '.join(map(str, refs))}:\n"
+                 f"# {command}\n")  # fmt: skip
+        yaml.safe_dump(_plain(data), fh, sort_keys=False, width=100)
+    print("wrote", out, _brief(best))
     return 0
+
+
+def evaluate(
+    args: argparse.Namespace, references: dict[TuningReference, np.ndarray], env_id: str
+) -> int:
+    """``--evaluate``: print the objective of a config file (and its driving-case figures)."""
+    cfg = make_config(args.controller, args.evaluate)
+    s = score(args.controller, cfg, references, args.opening_weight, env_id)
+    out = {"controller": args.controller, "config": str(args.evaluate), "env_id": env_id, **s}
+    if args.driving_case:
+        policy = CONTROLLERS[args.controller][0](cfg)
+        m = cycle_metrics(run_episode(policy, env_id))
+        out["driving_case_1800s"] = {
+            k: m[k] for k in ("mean_rel_error_pct", "openings_supply", "openings_exhaust",
+                              "openings_total")}  # fmt: skip
+    print(json.dumps(_plain(out)))
+    return 0
+
+
+def _repo_path(path: Path) -> str:
+    """``path`` relative to the repository if it lies inside it (for the record)."""
+    try:
+        return str(path.resolve().relative_to(CONFIG_DIR.parents[1]))
+    except ValueError:
+        return str(path)
 
 
 def _plain(value: Any) -> Any:
     if isinstance(value, dict):
-        return {k: _plain(v) for k, v in value.items()}
+        return {str(k): _plain(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
         return [_plain(v) for v in value]
     if isinstance(value, (np.floating, float)):
         return round(float(value), 5)
+    if isinstance(value, np.integer):
+        return int(value)
     return value
 
 

@@ -1,17 +1,19 @@
 # Feedforward duty at the verge of moving the piston (thesis 6.6.1):
-# f(y) = c0 + c1*y + c2*y^2 per valve. Written by scripts/identify_feedforward.py
+# f(y) = c0 + c1*y + c2*y^2 per valve, on plant_params('v1'). Written by
+# python scripts/identify_feedforward.py --plant-version v1
+plant_version: v1
 supply_feedforward:
-- 0.19395
-- 0.08021
-- -0.00346
+- 0.21277
+- 0.1185
+- 0.00403
 exhaust_feedforward:
-- 0.28572
-- -0.05522
-- -0.00282
-resistance_slope_supply: 0.19732
-resistance_slope_exhaust: 0.25076
+- 0.34593
+- -0.10669
+- 0.00403
+resistance_slope_supply: 0.32682
+resistance_slope_exhaust: 0.38848
 identification:
-  plant: nominal PlantParams()
+  plant: plant_params('v1')
   settings:
     periods: 3
     settle_periods: 5
@@ -39,42 +41,42 @@ identification:
   - 0.9
   - 0.95
   supply_duty:
-  - 0.19727
-  - 0.20117
-  - 0.20508
-  - 0.21094
-  - 0.21484
   - 0.21875
-  - 0.22266
-  - 0.22656
-  - 0.22852
-  - 0.23242
+  - 0.22461
+  - 0.23047
   - 0.23633
-  - 0.24023
-  - 0.24414
+  - 0.24219
   - 0.24805
-  - 0.25195
   - 0.25586
-  - 0.25977
-  - 0.26367
+  - 0.26172
   - 0.26758
-  exhaust_duty:
-  - 0.2832
+  - 0.27344
   - 0.2793
+  - 0.28516
+  - 0.29102
+  - 0.29688
+  - 0.30273
+  - 0.31055
+  - 0.31641
+  - 0.32227
+  - 0.33008
+  exhaust_duty:
+  - 0.33984
+  - 0.33594
+  - 0.33008
+  - 0.32422
+  - 0.32031
+  - 0.31445
+  - 0.30859
+  - 0.30469
+  - 0.29883
+  - 0.29297
+  - 0.28906
+  - 0.2832
   - 0.27734
-  - 0.27539
-  - 0.27148
-  - 0.26953
-  - 0.26562
+  - 0.27344
+  - 0.26758
   - 0.26367
-  - 0.25977
   - 0.25781
   - 0.25391
-  - 0.25195
   - 0.24805
-  - 0.24609
-  - 0.24219
-  - 0.24023
-  - 0.23633
-  - 0.23438
-  - 0.23047
