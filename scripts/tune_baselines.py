@@ -361,14 +361,14 @@ def main(argv: list[str] | None = None) -> int:
         if s["objective"] < best["objective"]:
             best, best_cfg = s, cfg
             print("refine", i, "best", _brief(s), flush=True)
-    # The file holds 5-decimal values: score what is written, so the record reproduces.
-    best_cfg = make_config(args.controller, _plain(dataclasses.asdict(best_cfg)))
-    best = score(args.controller, best_cfg, references, args.opening_weight, env_id)
     command = " ".join(
         ["python scripts/tune_baselines.py", *(sys.argv[1:] if argv is None else argv)]
     )
     searched = args.samples > 0 or args.refine > 0 or bool(args.slope_grid)
-    data = {"plant_version": args.plant_version, **dataclasses.asdict(best_cfg)}
+    # Config values are written at full precision (YAML round-trips a float exactly): the
+    # objective is rough at the 1e-5 level (openings are counts), so a rounded config would
+    # no longer be the one scored.
+    data = {"plant_version": args.plant_version, **_plain(dataclasses.asdict(best_cfg), None)}
     data["tuning"] = {"command": command, "script": "scripts/tune_baselines.py",
                       "plant_version": args.plant_version, "env_id": env_id,
                       "seed": args.seed, "samples": args.samples, "refine": args.refine,
@@ -383,10 +383,11 @@ def main(argv: list[str] | None = None) -> int:
     out = args.out or CONFIG_DIR / f"{args.controller}.yaml"
     with open(out, "w") as fh:
         verb = "Tuned" if searched else "Evaluated (not tuned)"
-        fh.write(f"# {verb} {args.controller} on nominal plant {args.plant_version} "
-                 f"({env_id}), references {', '.join(map(str, refs))}:\n"
+        fh.write(f"# {verb} {args.controller} on nominal plant {args.plant_version} ({env_id}),\n"
+                 "# on the references under tuning.references (split recorded per reference):\n"
                  f"# {command}\n")  # fmt: skip
-        yaml.safe_dump(_plain(data), fh, sort_keys=False, width=100)
+        data["tuning"] = _plain(data["tuning"])
+        yaml.safe_dump(data, fh, sort_keys=False, width=100)
     print("wrote", out, _brief(best))
     return 0
 
@@ -416,13 +417,14 @@ def _repo_path(path: Path) -> str:
         return str(path)
 
 
-def _plain(value: Any) -> Any:
+def _plain(value: Any, digits: int | None = 5) -> Any:
+    """Plain YAML/JSON data; floats rounded to ``digits`` (None: full precision)."""
     if isinstance(value, dict):
-        return {str(k): _plain(v) for k, v in value.items()}
+        return {str(k): _plain(v, digits) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
-        return [_plain(v) for v in value]
+        return [_plain(v, digits) for v in value]
     if isinstance(value, (np.floating, float)):
-        return round(float(value), 5)
+        return float(value) if digits is None else round(float(value), digits)
     if isinstance(value, np.integer):
         return int(value)
     return value
