@@ -72,9 +72,9 @@ TUNING_REFERENCES = (
     TuningReference("end_stop_holds", 10_000, 60.0),
 )
 """The default tuning set: TRAIN member 10,000 of every family, the two driving families over
-600 s, the six test-signal families over their first 60 s (1560 s in all, about 1.5 s of CPU per
-candidate on one core; the driving families take 77 % of the time, as they take two thirds of
-the benchmark suite)."""
+600 s, the six test-signal families over their first 60 s (1560 s in all; 1.7-2.3 s of CPU per
+candidate, fuzzy_i the slowest; the driving families take 77 % of the time, as they take two
+thirds of the benchmark suite)."""
 
 
 def parse_reference(text: str) -> TuningReference:
