@@ -13,7 +13,7 @@ from baselines import (
     PlantVersionWarning,
     check_plant_version,
     make_config,
-    tuned_config_path,
+    tuned_config_file,
 )
 from pneumo_env.benchmark import split_of
 from pneumo_env.params import LATEST_PLANT_VERSION, PLANT_VERSIONS
@@ -74,7 +74,7 @@ def test_every_shipped_config_is_tuned_for_the_latest_plant_on_train_references(
 ) -> None:
     """The shipped files load silently, and their tuning references are TRAIN members only
     (the benchmark evaluates TEST members, seeds 1000-1999)."""
-    data = yaml.safe_load(tuned_config_path(name).read_text())
+    data = yaml.safe_load(tuned_config_file(name).read_text())
     assert data["plant_version"] == LATEST_PLANT_VERSION
     tuning = data["tuning"]
     assert tuning["plant_version"] == LATEST_PLANT_VERSION

@@ -38,6 +38,7 @@ def test_the_tuned_configs_live_in_the_baselines_package():
 def test_make_config_reads_the_tuned_file(name):
     data = yaml.safe_load(tuned_config_file(name).read_text())
     data.pop("tuning", None)
+    data.pop("plant_version", None)
     tuned = config_from_dict(CONTROLLERS[name].config, data)
     assert make_config(name) == tuned
     assert tuned != CONTROLLERS[name].config()  # tuning changed something
