@@ -89,6 +89,10 @@ class TrainConfig:
     """Parent folder of the run folder."""
     progress_bar: bool = True
     """Show SB3's progress bar."""
+    init_from: str | None = None
+    """Continue training this saved model (a ``model.zip`` of an earlier run with the same
+    algorithm, observation and action spaces) instead of a fresh network; its
+    ``total_timesteps`` more steps are counted from 0 in this run's learning curve."""
     residual: dict[str, Any] | None = None
     """Residual RL (:mod:`agents.residual`): ``{"base": name, "scale": s}`` trains a correction
     on top of that controller, in training and in evaluation; None: the agent acts alone."""
@@ -114,6 +118,10 @@ class TrainConfig:
             check_bool(o, name, getattr(self, name))
         for name in ("name", "env_id", "eval_env_id", "out_dir"):
             check_str(o, name, getattr(self, name))
+        if self.init_from is not None:
+            check_str(o, "init_from", self.init_from)
+            if not Path(self.init_from).is_file():
+                raise UserError(f"TrainConfig.init_from={self.init_from!r}: no such model file")
         if not self.name or "/" in self.name or self.name in (".", ".."):
             raise UserError(f"TrainConfig.name={self.name!r} must be a folder name (no '/')")
         if not self.eval_seeds:
@@ -318,7 +326,18 @@ def train(cfg: TrainConfig) -> Path:
 
         policy = AsymmetricPolicy
         policy_kwargs["actor_mask"] = actor_mask(cfg.env_kwargs).tolist()
-    model = algo_cls(
+    if cfg.init_from is not None:
+        model = algo_cls.load(
+            cfg.init_from,
+            env=venv,
+            device="cpu",
+            seed=cfg.seed,
+            tensorboard_log=str(run_dir / "tb"),
+            custom_objects=dict(cfg.algo_kwargs),
+        )
+    else:
+        model = None
+    model = model or algo_cls(
         policy,
         venv,
         seed=cfg.seed,

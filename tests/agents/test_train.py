@@ -183,3 +183,18 @@ def test_asymmetric_actor_ignores_the_privileged_entries(tmp_path):
     actor = actor_from_sb3(model)
     np.testing.assert_allclose(actor.predict(obs)[0], a, atol=1e-5)
     np.testing.assert_array_equal(actor.predict(obs)[0], actor.predict(other)[0])
+
+
+@pytest.mark.slow
+def test_init_from_continues_a_saved_model(tmp_path):
+    from stable_baselines3 import PPO
+
+    first = train(_method(tmp_path, "first"))
+    again = train(_method(tmp_path, "again", init_from=str(first / "model.zip")))
+    obs = np.random.default_rng(1).uniform(-0.2, 1.0, (32, 4)).astype(np.float32)
+    a = PPO.load(first / "model.zip", device="cpu").predict(obs, deterministic=True)[0]
+    b = PPO.load(again / "model.zip", device="cpu").predict(obs, deterministic=True)[0]
+    assert not np.array_equal(a, b)  # it kept training from the first model's weights
+    assert np.max(np.abs(a - b)) < 0.5  # ... a small step away from it, not a fresh network
+    with pytest.raises(ValueError, match="init_from"):
+        _method(tmp_path, "bad", init_from=str(tmp_path / "missing.zip"))
