@@ -21,12 +21,18 @@ from stable_baselines3.common.policies import ActorCriticPolicy
 from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
 
 
-def actor_mask(env_kwargs: dict[str, Any]) -> np.ndarray:
-    """1.0 for each observation entry the actor may use, 0.0 for the privileged ones."""
+def actor_mask(env_kwargs: dict[str, Any], size: int | None = None) -> np.ndarray:
+    """1.0 for each observation entry the actor may use, 0.0 for the privileged ones.
+
+    Args:
+        env_kwargs: the env's options (they fix the layout).
+        size: the agent's observation size if a wrapper appends entries after the env's
+            (the residual wrapper's base duty): those are ECU-side and get 1.0.
+    """
     from pneumo_env.envs.observation import ObservationLayout
 
     layout = ObservationLayout.from_env_kwargs(env_kwargs)
-    mask = np.ones(layout.size, np.float32)
+    mask = np.ones(layout.size if size is None else size, np.float32)
     mask[layout.privileged_states] = 0.0
     return mask
 

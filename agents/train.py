@@ -325,7 +325,8 @@ def train(cfg: TrainConfig) -> Path:
         from agents.asymmetric import AsymmetricPolicy, actor_mask
 
         policy = AsymmetricPolicy
-        policy_kwargs["actor_mask"] = actor_mask(cfg.env_kwargs).tolist()
+        size = int(venv.observation_space.shape[0])  # the residual wrapper appends entries
+        policy_kwargs["actor_mask"] = actor_mask(cfg.env_kwargs, size).tolist()
     if cfg.init_from is not None:
         model = algo_cls.load(
             cfg.init_from,

@@ -123,6 +123,12 @@ METHODS = {
         "env_kwargs": {"privileged": True},
         "eval_env_kwargs": {"privileged": True},
     },
+    "asymmetric_residual": {
+        "asymmetric_critic": True,
+        "residual": {"base": "pid", "scale": 0.2},
+        "env_kwargs": {"privileged": True, "history": 1},
+        "eval_env_kwargs": {"privileged": True, "history": 1},
+    },
     "residual_pct_reward": {
         "residual": {"base": "fuzzy_i", "scale": 0.2},
         "env_kwargs": {"error_weight": 100.0, "opening_weight": 2.0, "history": 2},
