@@ -10,6 +10,13 @@ and, for the controllers that need it, the coil-resistance pair (``include_coil_
 
 The output is the signed duty ``u`` of (6.1)-(6.2): ``u > 0`` drives the supply valve,
 ``u < 0`` the exhaust valve. Controllers run once per PWM period (T_S = 20 ms).
+
+Batches: ``predict`` takes one observation or an (n, obs_dim) batch (a vector env's
+observation) and computes all rows in one call: each controller's per-row state (integrator
+sums, previous errors and duties) is one float64 array of shape (n, k), and its update is a
+numba kernel over the rows (the fuzzy-I's exact inference is numpy over the batch). The
+result of every row is bit for bit what that row alone gives; ``episode_start`` resets
+exactly the flagged rows.
 """
 
 from __future__ import annotations
@@ -19,6 +26,7 @@ from pathlib import Path
 from typing import Any, ClassVar
 
 import numpy as np
+from numba import njit
 
 from pneumo_env.envs.observation import ObservationLayout
 from pneumo_env.params import plant_params
@@ -30,8 +38,9 @@ def check_field(owner: str, name: str, value: float, lo: float, hi: float) -> No
         raise ValueError(f"{owner}.{name}={value!r} is outside the allowed range [{lo}, {hi}]")
 
 
+@njit(cache=True, error_model="numpy")
 def clip_duty(u: float) -> float:
-    """Saturate a signed duty to [−1, 1]."""
+    """Saturate a signed duty to [−1, 1] (a NaN passes through)."""
     return -1.0 if u < -1.0 else (1.0 if u > 1.0 else u)
 
 
@@ -68,19 +77,25 @@ def load_yaml(path: str | Path) -> dict[str, Any]:
 
 
 class ClassicController:
-    """Base class: per-environment memory, ``reset`` and SB3's ``predict``.
+    """Base class: per-row state, ``reset`` and SB3's ``predict`` over a batch.
 
-    Subclasses implement :meth:`_new_memory` (a fresh per-environment memory object) and
-    :meth:`_act` (one PWM period's signed duty from one observation row).
+    Subclasses name their per-row state in :attr:`state_columns` (one float64 column each;
+    :meth:`_initial_state` gives a fresh row, zeros unless overridden) and implement
+    :meth:`_act_batch` (one PWM period of every row: update the state, write the clipped
+    signed duty).
     """
 
     name: ClassVar[str] = "classic"
     env_kwargs: ClassVar[dict[str, Any]] = {}
     """Env keyword arguments the controller needs (e.g. extra observation entries)."""
+    state_columns: ClassVar[tuple[str, ...]] = ()
+    """Names of the per-row state columns."""
 
     def __init__(self, config: Any) -> None:
         self.config = config
-        self._memory: list[Any] = []
+        self._state: np.ndarray | None = None
+        """(n, len(state_columns)) float64: every row's state, None until the first predict."""
+        self._initial = self._initial_state()
         self.layout = ObservationLayout.from_env_kwargs(self.env_kwargs)
         """Where the controller finds its inputs in the observation (see :meth:`bind`)."""
         self.sample_time_s = plant_params().period_s
@@ -112,15 +127,26 @@ class ClassicController:
         self.sample_time_s = float(sample_time_s)
         return self
 
-    def _new_memory(self) -> Any:
-        return None
+    def _initial_state(self) -> np.ndarray:
+        """A fresh row of the state (float64, one entry per :attr:`state_columns`)."""
+        return np.zeros(len(self.state_columns))
 
-    def _act(self, obs: np.ndarray, memory: Any) -> float:
+    def _act_batch(
+        self, obs: np.ndarray, state: np.ndarray, starts: np.ndarray, out: np.ndarray
+    ) -> None:
+        """One PWM period of every row.
+
+        Args:
+            obs: (n, obs_dim) observations, float32 or float64.
+            state: (n, k) per-row state, updated in place.
+            starts: (n,) bool, rows whose state must be reset first.
+            out: (n, 1) float32, receives the clipped signed duties.
+        """
         raise NotImplementedError
 
     def reset(self) -> None:
         """Forget every environment's memory (integrator sums, previous errors)."""
-        self._memory = []
+        self._state = None
 
     def predict(
         self,
@@ -134,27 +160,45 @@ class ClassicController:
         Args:
             observation: env observation(s).
             state: ignored (returned unchanged); the memory lives in the controller.
-            episode_start: bool per environment; True resets that environment's memory.
+            episode_start: bool per environment (n entries); True resets that row's memory.
+                A batch of a new size starts every row afresh.
             deterministic: ignored (the controllers are deterministic).
 
         Returns:
             ``(action, state)``; action float32 of shape (1,) or (n, 1).
+
+        Raises:
+            ValueError: ``episode_start`` does not have one entry per row.
         """
-        obs = np.asarray(observation, dtype=np.float64)
+        obs = np.asarray(observation)
+        if obs.dtype != np.float32 and obs.dtype != np.float64:
+            obs = obs.astype(np.float64)
         single = obs.ndim == 1
         batch = obs.reshape(1, -1) if single else obs
         n = batch.shape[0]
-        if len(self._memory) != n:
-            self._memory = [self._new_memory() for _ in range(n)]
-        if episode_start is not None:
-            for i, start in enumerate(np.asarray(episode_start, dtype=bool).reshape(-1)):
-                if start:
-                    self._memory[i] = self._new_memory()
+        if self._state is None or self._state.shape[0] != n:
+            self._state = np.tile(self._initial, (n, 1))
+        if episode_start is None:
+            starts = np.zeros(n, dtype=np.bool_)
+        else:
+            starts = np.asarray(episode_start, dtype=np.bool_).reshape(-1)
+            if starts.shape[0] != n:
+                raise ValueError(
+                    f"episode_start has {starts.shape[0]} entries for {n} observation rows"
+                )
         out = np.empty((n, 1), dtype=np.float32)
-        for i in range(n):
-            out[i, 0] = clip_duty(self._act(batch[i], self._memory[i]))
+        self._act_batch(batch, self._state, starts, out)
         return (out[0] if single else out), state
 
     def describe(self) -> dict[str, Any]:
         """Name and config as plain data (for the files written beside evaluation results)."""
         return {"controller": self.name, "config": dataclasses.asdict(self.config)}
+
+
+@njit(cache=True, error_model="numpy")
+def reset_rows(state, starts, initial):
+    """Rows of ``state`` flagged in ``starts`` back to ``initial`` (episode starts)."""
+    for r in range(state.shape[0]):
+        if starts[r]:
+            for j in range(state.shape[1]):
+                state[r, j] = initial[j]

@@ -23,18 +23,24 @@ which would pulse the supply valve at zero error whenever y is large.
 The ECU evaluates a map (6.4.8): the exact output tabulated on a grid of ``map_errors`` ×
 ``map_positions`` points over e ∈ [−e_range, e_range], y ∈ [0, 1], bilinearly interpolated.
 ``map_errors = 0`` selects the exact inference.
+
+Batches: the map is a numba kernel over the rows (:func:`map_output`, :func:`fuzzy_i_batch`);
+the exact inference is numpy over the batch (:meth:`FuzzyInference.outputs`): min/max over
+an (n, 2001) array, the areas by numpy's row sums and the moments by one BLAS dot product
+per row (``np.matmul`` of (1, 2001)·(2001, 1) stacks), exactly the operations a single point
+uses, so every row is bit for bit its own single-point result.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
+from numba import njit
 
-from baselines.base import ClassicController, check_field
-from baselines.integral import IntegralConfig, IntegralPart
-from baselines.pid import saturation_sign
+from baselines.base import ClassicController, check_field, clip_duty, reset_rows
+from baselines.integral import IntegralConfig, integral_update, integral_vector, saturation_sign
 
 OUTPUT_POINTS = 2001
 """Quadrature points of the output universe [−100, 100] % for (6.14) (0.1 % spacing)."""
@@ -124,32 +130,86 @@ class FuzzyInference:
         # rows: ν1 … ν6 output sets (rule 6 also concludes uPB)
         self.output_sets = np.stack([pb, pm, z, nm, nb, pb])
 
-    def strengths(self, e: float, y: float) -> np.ndarray:
-        """μ of each rule's premise at (e, y)."""
+    def strengths(self, e: np.ndarray | float, y: np.ndarray | float) -> np.ndarray:
+        """μ of each rule's premise at (e, y): shape (6,) for scalars, (n, 6) for n points."""
         c = self.config
-        pm = float(triangle(e, *c.e_medium))
-        return np.array([
-            float(ramp(e, *c.e_big)),
-            pm,
-            float(triangle(e, -c.e_zero, 0.0, c.e_zero)),
-            float(triangle(-e, *c.e_medium)),
-            float(ramp(-e, *c.e_big)),
-            min(pm, float(ramp(y, *c.y_big))),
-        ])  # fmt: skip
+        e = np.asarray(e, dtype=np.float64)
+        y = np.asarray(y, dtype=np.float64)
+        pm = triangle(e, *c.e_medium)
+        py = ramp(y, *c.y_big)
+        return np.stack(
+            [
+                ramp(e, *c.e_big),  # 1: e is big and positive -> u big (supply)
+                pm,  # 2: e medium positive -> u medium
+                triangle(e, -c.e_zero, 0.0, c.e_zero),  # 3: e zero -> u zero
+                triangle(-e, *c.e_medium),  # 4: e medium negative -> u medium (exhaust)
+                ramp(-e, *c.e_big),  # 5: e big negative -> u big (exhaust)
+                np.where(py < pm, py, pm),  # 6: e medium positive and y big -> u big
+            ],
+            axis=-1,
+        )
+
+    def outputs(self, e: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """Signed duty in [−1, 1] by (6.10), (6.16) and (6.14) at n points (float64 (n,))."""
+        e = np.asarray(e, dtype=np.float64).reshape(-1)
+        y = np.asarray(y, dtype=np.float64).reshape(-1)
+        w = self.strengths(e, y)
+        # (6.10) min implication, (6.13)/(6.16) max aggregation over the six rules
+        nu = np.minimum(w[:, 0:1], self.output_sets[0])
+        for k in range(1, w.shape[1]):
+            np.maximum(nu, np.minimum(w[:, k : k + 1], self.output_sets[k]), out=nu)
+        # (6.14) centre of gravity on the 0.1 % grid of the output universe
+        area = nu.sum(axis=1)
+        moment = np.matmul(nu[:, None, :], self.u[:, None])[:, 0, 0]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            u = moment / area / 100.0
+        u = np.where(area <= 0.0, 0.0, u)
+        return np.where(np.abs(u) < 1e-9, 0.0, u)  # symmetric sets: exact zero, not round-off
 
     def output(self, e: float, y: float) -> float:
-        """Signed duty in [−1, 1] by (6.10), (6.16) and (6.14)."""
-        w = self.strengths(e, y)
-        nu = np.max(np.minimum(w[:, None], self.output_sets), axis=0)
-        area = float(nu.sum())
-        if area <= 0.0:
-            return 0.0
-        u = float(np.dot(self.u, nu) / area) / 100.0
-        return 0.0 if abs(u) < 1e-9 else u  # symmetric sets: exact zero, not round-off
+        """Signed duty in [−1, 1] by (6.10), (6.16) and (6.14) at one point."""
+        return float(self.outputs(np.array([e]), np.array([y]))[0])
 
     def table(self, errors: np.ndarray, positions: np.ndarray) -> np.ndarray:
         """Output on a grid, shape (len(errors), len(positions)) (Figure 6.10)."""
-        return np.array([[self.output(float(e), float(y)) for y in positions] for e in errors])
+        errors = np.asarray(errors, dtype=np.float64)
+        positions = np.asarray(positions, dtype=np.float64)
+        ee, yy = np.meshgrid(errors, positions, indexing="ij")
+        return self.outputs(ee.ravel(), yy.ravel()).reshape(len(errors), len(positions))
+
+
+@njit(cache=True, error_model="numpy")
+def map_output(e, y, errors, positions, values):
+    """Bilinear interpolation in the map (6.4.8); inputs clipped to the map's range.
+
+    Raises:
+        ValueError: e or y is NaN.
+    """
+    if errors[0] > e:
+        e = errors[0]
+    if errors[-1] < e:
+        e = errors[-1]
+    if positions[0] > y:
+        y = positions[0]
+    if positions[-1] < y:
+        y = positions[-1]
+    step_e = errors[1] - errors[0]
+    step_y = positions[1] - positions[0]
+    qe = (e - errors[0]) / step_e
+    qy = (y - positions[0]) / step_y
+    if math.isnan(qe) or math.isnan(qy):
+        raise ValueError("the fuzzy map cannot be evaluated at a NaN error or position")
+    i = min(int(qe), errors.shape[0] - 2)  # the cell
+    j = min(int(qy), positions.shape[0] - 2)
+    a = (e - errors[i]) / step_e  # where in the cell
+    b = (y - positions[j]) / step_y
+    v = values
+    return (
+        (1 - a) * (1 - b) * v[i, j]
+        + a * (1 - b) * v[i + 1, j]
+        + (1 - a) * b * v[i, j + 1]
+        + a * b * v[i + 1, j + 1]
+    )
 
 
 class FuzzyMap:
@@ -163,43 +223,54 @@ class FuzzyMap:
 
     def output(self, e: float, y: float) -> float:
         """Bilinear interpolation; inputs clipped to the map's range."""
-        ge, gy = self.errors, self.positions
-        e = min(max(e, ge[0]), ge[-1])
-        y = min(max(y, gy[0]), gy[-1])
-        i = min(int((e - ge[0]) / (ge[1] - ge[0])), len(ge) - 2)
-        j = min(int((y - gy[0]) / (gy[1] - gy[0])), len(gy) - 2)
-        a = (e - ge[i]) / (ge[1] - ge[0])
-        b = (y - gy[j]) / (gy[1] - gy[0])
-        v = self.values
-        return float(
-            (1 - a) * (1 - b) * v[i, j]
-            + a * (1 - b) * v[i + 1, j]
-            + (1 - a) * b * v[i, j + 1]
-            + a * b * v[i + 1, j + 1]
+        return float(map_output(float(e), float(y), self.errors, self.positions, self.values))
+
+
+INTEGRAL, PREVIOUS_U = range(2)
+"""Columns of the fuzzy-I controller's per-row state."""
+
+
+@njit(cache=True, error_model="numpy")
+def fuzzy_i_batch(obs, error_index, position_index, sample_time_s, use_map, exact, errors,
+                  positions, values, ic, state, starts, initial, out):  # fmt: skip
+    """u = fuzzy part + I-part (6.4.7, Figure 6.5) for every row; ``state`` (n, 2) updated,
+    clipped duties in ``out``. The fuzzy part is the map (``errors``, ``positions``,
+    ``values``) if ``use_map``, else ``exact`` (the exact inference of each row)."""
+    reset_rows(state, starts, initial)
+    for r in range(obs.shape[0]):
+        s = state[r]
+        e = np.float64(obs[r, error_index])
+        y = np.float64(obs[r, position_index])
+        f = map_output(e, y, errors, positions, values) if use_map else exact[r]
+        total, i_part = integral_update(
+            s[INTEGRAL], e, saturation_sign(s[PREVIOUS_U]), sample_time_s, ic
         )
-
-
-class _Memory:
-    __slots__ = ("integral", "previous_u")
-
-    def __init__(self, config: IntegralConfig) -> None:
-        self.integral = IntegralPart(config)
-        self.previous_u = 0.0
+        s[INTEGRAL] = total
+        u = f + i_part
+        s[PREVIOUS_U] = u
+        out[r, 0] = clip_duty(u)
 
 
 class FuzzyIController(ClassicController):
     """Fuzzy-I controller (6.4, Figure 6.5) as an SB3-style policy."""
 
     name = "fuzzy_i"
+    state_columns = ("integral", "previous_u")
 
     def __init__(self, config: FuzzyConfig | None = None) -> None:
         super().__init__(config or FuzzyConfig())
         self.inference = FuzzyInference(self.config)
         c = self.config
         self.map = FuzzyMap(self.inference, c.map_errors, c.map_positions) if c.map_errors else None
-
-    def _new_memory(self) -> Any:
-        return _Memory(self.config.integral)
+        self._ic = integral_vector(c.integral)
+        self._no_exact = np.empty(0)
+        # a 2×2 stand-in keeps the kernel's argument types when there is no map
+        grid = np.array([0.0, 1.0])
+        self._map_arrays = (
+            (self.map.errors, self.map.positions, self.map.values)
+            if self.map is not None
+            else (grid, grid, np.zeros((2, 2)))
+        )
 
     def fuzzy_output(self, e: float, y: float) -> float:
         """The fuzzy part alone: map if configured, else exact inference."""
@@ -208,10 +279,21 @@ class FuzzyIController(ClassicController):
         r = self.config.e_range
         return self.inference.output(min(max(e, -r), r), y)
 
-    def _act(self, obs: np.ndarray, memory: Any) -> float:
-        e, y = float(obs[self.layout.error]), float(obs[self.layout.position])
-        u = self.fuzzy_output(e, y) + memory.integral.update(
-            e, saturation_sign(memory.previous_u), self.sample_time_s
-        )
-        memory.previous_u = u
-        return u
+    def _exact_outputs(self, obs: np.ndarray) -> np.ndarray:
+        """The exact inference of every row, e clipped to ±e_range (empty with a map)."""
+        if self.map is not None:
+            return self._no_exact
+        r = self.config.e_range
+        e = obs[:, self.layout.error].astype(np.float64)
+        e = np.where(-r > e, -r, e)  # max(e, −r)
+        e = np.where(r < e, r, e)  # min(·, r)
+        return self.inference.outputs(e, obs[:, self.layout.position])
+
+    def _act_batch(
+        self, obs: np.ndarray, state: np.ndarray, starts: np.ndarray, out: np.ndarray
+    ) -> None:
+        fuzzy_i_batch(
+            obs, self.layout.error, self.layout.position, self.sample_time_s,
+            self.map is not None, self._exact_outputs(obs),
+            *self._map_arrays, self._ic, state, starts, self._initial, out,
+        )  # fmt: skip

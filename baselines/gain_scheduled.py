@@ -34,18 +34,7 @@ class GainScheduledController(PFeedforwardController):
     """P + feedforward from position with K(y)."""
 
     name = "gain_scheduled"
+    scheduled = True
 
     def __init__(self, config: GainScheduledConfig | None = None) -> None:
         super().__init__(config or GainScheduledConfig())
-
-    def _gain(self, supply: bool, y: float) -> float:
-        c = self.config
-        k, a = (
-            (c.gain_supply, c.gain_slope_supply)
-            if supply
-            else (
-                c.gain_exhaust,
-                c.gain_slope_exhaust,
-            )
-        )
-        return max(0.0, k * (1.0 + a * (y - 0.5)))

@@ -11,6 +11,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
+from numba import njit
+
 from baselines.base import check_field
 
 
@@ -35,32 +38,43 @@ class IntegralConfig:
         check_field(o, "gain_exhaust", self.gain_exhaust, 0.0, 1e4)
 
 
-class IntegralPart:
-    """State of one environment's I-part: the sum Σ e_k·T_S of (6.4)."""
+TOLERANCE, OUTER_LIMIT, GAIN_SUPPLY, GAIN_EXHAUST = range(4)
+"""Positions in the vector :func:`integral_vector` builds for the kernels."""
 
-    __slots__ = ("config", "total")
 
-    def __init__(self, config: IntegralConfig) -> None:
-        self.config = config
-        self.total = 0.0
+def integral_vector(config: IntegralConfig) -> np.ndarray:
+    """The I-part's config as a float64 vector (positions TOLERANCE … GAIN_EXHAUST)."""
+    c = config
+    return np.array([c.tolerance, c.outer_limit, c.gain_supply, c.gain_exhaust], dtype=np.float64)
 
-    def update(self, error: float, saturated_sign: int, sample_time_s: float) -> float:
-        """Update the sum with ``error`` and return the I-contribution to the duty.
 
-        Args:
-            error: e_n [fraction of stroke].
-            saturated_sign: sign of the duty if the previous command was saturated, else 0.
-            sample_time_s: T_S of (6.4) [s], one PWM period.
-        """
-        c = self.config
-        mag = abs(error)
-        if mag <= c.tolerance or mag > c.outer_limit:
-            self.total = 0.0
-            return 0.0
-        if (self.total > 0.0 and error < 0.0) or (self.total < 0.0 and error > 0.0):
-            self.total = 0.0  # the error changed sign: start again
-        direction = 1 if error > 0.0 else -1
-        if saturated_sign != direction:  # anti-windup: no growth into saturation
-            self.total += error * sample_time_s
-        gain = c.gain_supply if self.total > 0.0 else c.gain_exhaust
-        return gain * self.total
+@njit(cache=True, error_model="numpy")
+def saturation_sign(u: float) -> int:
+    """+1/−1 if the duty ``u`` was saturated at +1/−1, else 0 (anti-windup)."""
+    return 1 if u >= 1.0 else (-1 if u <= -1.0 else 0)
+
+
+@njit(cache=True, error_model="numpy")
+def integral_update(total, error, saturated_sign, sample_time_s, ic):
+    """One PWM period of the I-part of (6.4) for one environment.
+
+    Args:
+        total: the sum Σ e_k·T_S so far.
+        error: e_n [fraction of stroke].
+        saturated_sign: :func:`saturation_sign` of the previous command.
+        sample_time_s: T_S of (6.4) [s], one PWM period.
+        ic: :func:`integral_vector` of the config.
+
+    Returns:
+        (new sum, I-contribution to the duty).
+    """
+    mag = abs(error)
+    if mag <= ic[TOLERANCE] or mag > ic[OUTER_LIMIT]:
+        return 0.0, 0.0  # at the reference or far from it: no integral (Figure 6.2)
+    if (total > 0.0 and error < 0.0) or (total < 0.0 and error > 0.0):
+        total = 0.0  # the error changed sign: start again
+    direction = 1 if error > 0.0 else -1
+    if saturated_sign != direction:  # anti-windup: no growth into saturation
+        total += error * sample_time_s  # the sum of (6.4)
+    gain = ic[GAIN_SUPPLY] if total > 0.0 else ic[GAIN_EXHAUST]  # K/T_i per valve (6.3.4)
+    return total, gain * total

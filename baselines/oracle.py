@@ -1,58 +1,68 @@
-"""Model-based lookahead "oracle": a reference for what a controller could reach.
+"""Model-based lookahead "oracle": a privileged reference controller, not a realisable one.
 
-It is *not* a realisable controller: it reads the true plant state and parameters. Every
-PWM period it copies the state vector and, for each candidate duty of a grid, simulates
-with the numba plant (:func:`pneumo_env.physics.integrator.step_period`) ``hold_periods``
-periods at that duty and then coasts with both valves shut to a horizon of ``horizon``
-periods, scoring
+What it does
+------------
+It reads the true plant state and the episode's plant parameters (see *State source*). Every
+PWM period, for every row (environment) and every candidate signed duty u of the grid
+``candidates`` (default 41 duties −1, −0.95, …, 1), it simulates the numba plant from a copy
+of the present state: ``hold_periods`` periods at u (default 1), then both valves shut, to a
+horizon of ``horizon`` periods (default 8, 160 ms), and scores
 
-    J(u) = Σ_k |r − x_k| / stroke  +  w_open · openings(u)
+    J(u) = Σ_{k=1..horizon} |r − x_k| / stroke  +  w_open · openings(u)
 
-with the reference held at its present value (the oracle does not see the future). The
-duty with the smallest J is applied (ties: the smaller |u|).
+with r the reference *held at its present value* (the oracle does not see the future
+reference), x_k the true piston position at the end of period k and openings(u) the valve
+openings the plant counts in the horizon (w_open = ``opening_weight``, default 0.02, in
+fraction of stroke × period per opening). It applies the u with the smallest J; ties go to
+the candidate first in the order of increasing |u| (stable: −u before +u), so u = 0 wins
+every tie with it. The search is exact but cheap (:mod:`baselines.lookahead`: early
+termination, a shared on-phase per valve, rows in parallel): it returns the choice of
+simulating all candidates in full, bit for bit.
 
-State source: ``info["state"]`` of the env (the documented full state, SI units, in
-:data:`pneumo_env.physics.layout.STATE_NAMES` order) and the episode's plant parameters
-``env.unwrapped.params``, handed over by the evaluation runner through :meth:`observe`
-after ``reset`` and after every ``step``. Cost: ``len(candidates)·horizon`` plant periods
-per PWM period (default 21·8 = 168, ≈ 2-5 ms on this machine).
+What it is not: an upper bound
+------------------------------
+J is a receding-horizon surrogate, not the scoreboard's metric, so other controllers can
+beat the oracle on (4.1)/(4.2):
+
+* it does not see the future reference: while the reference ramps it plans for a
+  constant one, and it cannot start a move before a step;
+* its horizon is short (8 periods) and its plan is one pulse then coasting: a sequence of
+  pulses, or a pulse whose benefit shows after 160 ms, is invisible to it;
+* its grid is coarse (0.05 duty): near the opening threshold (≈ 0.2-0.35) the piston's
+  response to a 0.05 step in duty is large, so the best small correction is often not on
+  the grid;
+* J trades position error against openings (w_open) and sums |e| over the horizon, while
+  (4.1) is the mean |e| over the cycle with openings counted apart.
+
+Measured (``PneumoDrivingCase-v1``, nominal plant, first 300 s, seed 0; the command is in
+``docs/controllers.md``): the oracle reaches a mean relative error (4.1) of ORACLE_MRE % with
+ORACLE_OPENINGS openings, P + feedforward (tuned config) PFF_MRE % with PFF_OPENINGS: the
+realisable controller is better on (4.1), the oracle spends fewer openings.
+
+State source
+------------
+``observe(env, info)`` after ``reset`` and after every ``step`` (the evaluation runner does
+it): the true state from ``info["state"]`` (the documented full state, SI units, by
+:data:`pneumo_env.physics.layout.STATE_NAMES`; floats for a single env, arrays over the
+sub-envs for :class:`~pneumo_env.envs.vector.PneumoActuatorVectorEnv`) and the plant
+parameters from ``env.unwrapped.params`` (a :class:`~pneumo_env.params.PlantParams`, or the
+vector env's list of them). ``predict`` then takes the matching observation batch, one row
+per plant state.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
+import numba
 import numpy as np
-from numba import njit
 
 from baselines.base import ClassicController, check_field
+from baselines.lookahead import choose_parallel, choose_serial
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
-from pneumo_env.physics.integrator import N_TRACE_COLS, step_period
-
-
-@njit(cache=True)
-def lookahead_costs(y0, p, reference_m, candidates, hold, horizon, opening_weight, out):
-    """J of each signed candidate duty from state ``y0`` (not modified); result in ``out``."""
-    counts = np.zeros(2, dtype=np.int64)
-    trace = np.empty((0, N_TRACE_COLS))
-    ntrace = np.zeros(1, dtype=np.int64)
-    stroke = p[L.PC_X_CYL_MAX]
-    for c in range(candidates.shape[0]):
-        y = y0.copy()
-        u = candidates[c]
-        counts[:] = 0
-        cost = 0.0
-        for k in range(horizon):
-            ds, de = 0.0, 0.0
-            if k < hold:
-                ds, de = max(u, 0.0), max(-u, 0.0)
-            if step_period(y, p, ds, de, counts, trace, ntrace) < 0:
-                cost = 1e300
-                break
-            cost += abs(reference_m - y[L.X_CYL]) / stroke
-        out[c] = cost + opening_weight * (counts[0] + counts[1])
 
 
 @dataclass(frozen=True, slots=True)
@@ -80,35 +90,82 @@ class OracleConfig:
 
 
 class OracleController(ClassicController):
-    """Lookahead on the true plant (privileged). Single environment only."""
+    """Lookahead on the true plant (privileged), for a single env or a batch of envs.
+
+    Args:
+        config: the oracle's config (default :class:`OracleConfig`).
+        params: plant parameters used until :meth:`observe` sees an env that has them.
+    """
 
     name = "oracle"
+    state_columns = ("previous_choice",)
+    """The candidate chosen last period (evaluated first: it only speeds up the search)."""
 
     def __init__(self, config: OracleConfig | None = None, params: PlantParams | None = None):
         super().__init__(config or OracleConfig())
         c = self.config
         order = np.argsort(np.abs(np.array(c.candidates)), kind="stable")
         self._candidates = np.array(c.candidates, dtype=np.float64)[order]
-        self._costs = np.empty(len(self._candidates))
-        self._p = (params or PlantParams()).to_array()
-        self._state: np.ndarray | None = None
+        self._default_params = params or PlantParams()
+        self._states: np.ndarray | None = None
+        """(n, N_STATE) true plant states from :meth:`observe`."""
+        self._ps = self._default_params.to_array()[None, :]
+        """(n, N_PARAMS) each row's parameter vector."""
+        self._sources: list[Any] = [self._default_params]
+        """The PlantParams each row of ``_ps`` came from (converted once, not every step)."""
 
     def observe(self, env: Any, info: dict[str, Any]) -> None:
-        """Take the true state from ``info["state"]`` and the episode's parameters from env."""
-        self._state = np.array([info["state"][name] for name in L.STATE_NAMES], dtype=np.float64)
+        """Take the true states from ``info["state"]`` and the parameters from ``env``.
+
+        Raises:
+            ValueError: the env's parameter list does not have one entry per state.
+        """
+        state = info["state"]
+        columns = [np.asarray(state[name], dtype=np.float64).reshape(-1) for name in L.STATE_NAMES]
+        self._states = np.ascontiguousarray(np.stack(columns, axis=1))
+        n = self._states.shape[0]
         params = getattr(getattr(env, "unwrapped", env), "params", None)
         if isinstance(params, PlantParams):
-            self._p = params.to_array()
+            sources: Sequence[Any] = [params] * n
+        elif isinstance(params, (list, tuple)) and all(isinstance(q, PlantParams) for q in params):
+            if len(params) != n:
+                raise ValueError(f"env.params has {len(params)} entries for {n} plant states")
+            sources = params
+        else:  # no parameters on the env: keep each row's (the constructor's at first)
+            sources = [self._sources[i] if i < len(self._sources) else self._default_params
+                       for i in range(n)]  # fmt: skip
+        self._set_params(sources)
 
-    def _act(self, obs: np.ndarray, memory: Any) -> float:
-        if len(self._memory) != 1:
-            raise ValueError("the oracle controls a single environment")
-        if self._state is None:
+    def _set_params(self, sources: Sequence[Any]) -> None:
+        n = len(sources)
+        if self._ps.shape[0] != n:
+            ps = np.empty((n, self._ps.shape[1]))
+            for i, q in enumerate(sources):
+                ps[i] = q.to_array()
+            self._ps, self._sources = ps, list(sources)
+            return
+        for i, q in enumerate(sources):
+            if q is not self._sources[i]:
+                self._ps[i] = q.to_array()
+                self._sources[i] = q
+
+    def _act_batch(
+        self, obs: np.ndarray, state: np.ndarray, starts: np.ndarray, out: np.ndarray
+    ) -> None:
+        if self._states is None:
             raise RuntimeError("call observe(env, info) after reset and each step")
+        n = obs.shape[0]
+        if self._states.shape[0] != n:
+            raise ValueError(f"observe() gave {self._states.shape[0]} plant states for {n} rows")
+        state[starts] = self._initial
         c = self.config
-        ref_m = float(obs[self.layout.reference]) * self._p[L.PC_X_CYL_MAX]
-        lookahead_costs(
-            self._state, self._p, ref_m, self._candidates, c.hold_periods, c.horizon,
-            c.opening_weight, self._costs,
+        reference_m = obs[:, self.layout.reference].astype(np.float64) * self._ps[:, L.PC_X_CYL_MAX]
+        first = state[:, 0].astype(np.int64)
+        chosen = np.empty(n, dtype=np.int64)
+        choose = choose_parallel if n > 1 and numba.get_num_threads() > 1 else choose_serial
+        choose(
+            self._states, self._ps, reference_m, self._candidates, c.hold_periods, c.horizon,
+            c.opening_weight, first, chosen,
         )  # fmt: skip
-        return float(self._candidates[int(np.argmin(self._costs))])
+        state[:, 0] = chosen
+        out[:, 0] = self._candidates[chosen]  # on the grid, inside [−1, 1]

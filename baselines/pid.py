@@ -11,12 +11,12 @@ the valves must stay shut, 6.3.3).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
+from numba import njit
 
-from baselines.base import ClassicController, check_field
-from baselines.integral import IntegralConfig, IntegralPart
+from baselines.base import ClassicController, check_field, clip_duty, reset_rows
+from baselines.integral import IntegralConfig, integral_update, integral_vector, saturation_sign
 
 
 @dataclass(frozen=True, slots=True)
@@ -47,45 +47,66 @@ class PIDConfig:
             raise ValueError(f"PIDConfig.integral={self.integral!r} must be an IntegralConfig")
 
 
-class _Memory:
-    __slots__ = ("integral", "previous_error", "previous_u")
-
-    def __init__(self, config: IntegralConfig) -> None:
-        self.integral = IntegralPart(config)
-        self.previous_error: float | None = None
-        self.previous_u = 0.0
+PREVIOUS_ERROR, HAS_PREVIOUS, INTEGRAL, PREVIOUS_U = range(4)
+"""Columns of the PID's per-row state."""
 
 
-def saturation_sign(u: float) -> int:
-    """+1/−1 if the duty ``u`` was saturated at +1/−1, else 0 (anti-windup)."""
-    return 1 if u >= 1.0 else (-1 if u <= -1.0 else 0)
+@njit(cache=True, error_model="numpy")
+def pid_batch(obs, error_index, sample_time_s, gains, ic, state, starts, initial, out):
+    """(6.4) for every row of ``obs``; ``state`` (n, 4) updated, clipped duties in ``out``.
+
+    ``gains``: K_sup, K_exh, T_d,sup, T_d,exh, dead band; ``ic``: the I-part's vector.
+    """
+    k_sup, k_exh, td_sup, td_exh, deadband = gains[0], gains[1], gains[2], gains[3], gains[4]
+    t_s = sample_time_s
+    reset_rows(state, starts, initial)
+    for r in range(obs.shape[0]):
+        s = state[r]
+        e = np.float64(obs[r, error_index])  # e_n = r_n − y_n
+        de = e - s[PREVIOUS_ERROR] if s[HAS_PREVIOUS] != 0.0 else 0.0  # e_n − e_{n−1}
+        s[PREVIOUS_ERROR] = e
+        s[HAS_PREVIOUS] = 1.0
+        total, i_part = integral_update(s[INTEGRAL], e, saturation_sign(s[PREVIOUS_U]), t_s, ic)
+        s[INTEGRAL] = total  # I_n of (6.4), 6.3.3
+        if abs(e) <= deadband:
+            u = 0.0
+        elif e > 0.0:  # supply valve (6.1): K_sup·(e + T_d·Δe/T_S) + I
+            u = k_sup * (e + td_sup * de / t_s) + i_part
+            if u < 0.0:
+                u = 0.0  # the D-part may close the supply valve, not open the exhaust
+        else:  # exhaust valve (6.2)
+            u = k_exh * (e + td_exh * de / t_s) + i_part
+            if u > 0.0:
+                u = 0.0
+        s[PREVIOUS_U] = u
+        out[r, 0] = clip_duty(u)
 
 
 class PIDController(ClassicController):
     """Thesis PID (6.3) as an SB3-style policy."""
 
     name = "pid"
+    state_columns = ("previous_error", "has_previous", "integral", "previous_u")
 
     def __init__(self, config: PIDConfig | None = None) -> None:
         super().__init__(config or PIDConfig())
-
-    def _new_memory(self) -> Any:
-        return _Memory(self.config.integral)
-
-    def _act(self, obs: np.ndarray, memory: Any) -> float:
         c = self.config
-        e = float(obs[self.layout.error])
-        de = 0.0 if memory.previous_error is None else e - memory.previous_error
-        memory.previous_error = e
-        t_s = self.sample_time_s
-        i_part = memory.integral.update(e, saturation_sign(memory.previous_u), t_s)
-        if abs(e) <= c.deadband:
-            u = 0.0
-        elif e > 0.0:
-            u = c.gain_supply * (e + c.derivative_time_supply_s * de / t_s) + i_part
-            u = max(u, 0.0)  # the D-part may close the supply valve, not open the exhaust
-        else:
-            u = c.gain_exhaust * (e + c.derivative_time_exhaust_s * de / t_s) + i_part
-            u = min(u, 0.0)
-        memory.previous_u = u
-        return u
+        self._gains = np.array(
+            [
+                c.gain_supply,
+                c.gain_exhaust,
+                c.derivative_time_supply_s,
+                c.derivative_time_exhaust_s,
+                c.deadband,
+            ],
+            dtype=np.float64,
+        )
+        self._ic = integral_vector(c.integral)
+
+    def _act_batch(
+        self, obs: np.ndarray, state: np.ndarray, starts: np.ndarray, out: np.ndarray
+    ) -> None:
+        pid_batch(
+            obs, self.layout.error, self.sample_time_s, self._gains, self._ic, state, starts,
+            self._initial, out,
+        )  # fmt: skip

@@ -48,15 +48,11 @@ class ResistanceFeedforwardController(GainScheduledController):
     def __init__(self, config: ResistanceFeedforwardConfig | None = None) -> None:
         super().__init__(config or ResistanceFeedforwardConfig())
 
-    def _feedforward(self, supply: bool, y: float, obs: np.ndarray) -> float:
-        ff = super()._feedforward(supply, y, obs)
+    def _resistance_index(self, obs: np.ndarray) -> int:
         r = self.layout.coil_resistance
-        if r.stop - r.start != 2 or obs.shape[0] < self.layout.size:
+        if r.stop - r.start != 2 or obs.shape[1] < self.layout.size:
             raise ValueError(
                 f"{self.name} needs the coil-resistance observation (got an observation of size "
-                f"{obs.shape[0]}); build the env with include_coil_resistance=True"
+                f"{obs.shape[1]}); build the env with include_coil_resistance=True"
             )
-        c = self.config
-        if supply:
-            return ff + c.resistance_slope_supply * (float(obs[r.start]) - 1.0)
-        return ff + c.resistance_slope_exhaust * (float(obs[r.start + 1]) - 1.0)
+        return r.start
