@@ -250,9 +250,13 @@ def _scratch():
 
 
 @njit(cache=True, error_model="numpy")
-def choose_row(y0, p, reference_m, candidates, hold, horizon, weight, first):
+def choose_row(y0, p, reference_m, candidates, hold, horizon, weight, first, prune, costs):
     """Index of the candidate with the smallest J from state ``y0`` (not modified); ties: the
-    lower index. ``first``: the candidate to evaluate first (e.g. the previous choice)."""
+    lower index. ``first``: the candidate to evaluate first (e.g. the previous choice).
+
+    ``costs`` (one per candidate) receives each J, inf for a candidate stopped early;
+    ``prune`` False switches early termination off (every J complete; for tests).
+    """
     m = candidates.shape[0]
     scratch = _scratch()
     done = np.zeros(m, dtype=np.bool_)
@@ -275,12 +279,12 @@ def choose_row(y0, p, reference_m, candidates, hold, horizon, weight, first):
             continue  # a regular duty: its valve's group below
         done[c] = True
         one[0] = c
-        cost = finish_cost(
+        costs[c] = finish_cost(
             y0.copy(), np.zeros(2, dtype=np.int64), p, reference_m, u, 0, 0.0, 0, True, hold,
-            horizon, weight, best_cost, one, best, scratch,
+            horizon, weight, best_cost if prune else np.inf, one, best if prune else m, scratch,
         )  # fmt: skip
-        if better(cost, c, best_cost, best):
-            best_cost, best = cost, c
+        if better(costs[c], c, best_cost, best):
+            best_cost, best = costs[c], c
     # Each valve's remaining candidates share period 1's on-phase segment [0, u·T].
     for sign in (1.0, -1.0):
         count = 0
@@ -303,34 +307,36 @@ def choose_row(y0, p, reference_m, candidates, hold, horizon, weight, first):
         counts = np.zeros(2, dtype=np.int64)
         status, forked = segment(
             y, p, 0.0, 0, True, ends, sign > 0.0, sign < 0.0, counts, forks, fork_counts, 0.0,
-            weight, best_cost, members, best, scratch,
+            weight, best_cost if prune else np.inf, members, best if prune else m, scratch,
         )  # fmt: skip
         for j in range(count):
             c = members[j]
             if j < forked:
                 one[0] = c
-                cost = finish_cost(
+                costs[c] = finish_cost(
                     forks[j, : L.N_STATE].copy(), fork_counts[j].copy(), p, reference_m,
                     candidates[c], 1, forks[j, FORK_T], int(forks[j, FORK_STEPS]),
-                    forks[j, FORK_QUIET] > 0.5, hold, horizon, weight, best_cost, one, best,
-                    scratch,
+                    forks[j, FORK_QUIET] > 0.5, hold, horizon, weight,
+                    best_cost if prune else np.inf, one, best if prune else m, scratch,
                 )  # fmt: skip
             elif status == ABORTED:
-                cost = np.inf
+                costs[c] = np.inf
             else:  # the shared part failed: so would each candidate's own run
-                cost = FAILED_COST + weight * (counts[0] + counts[1])
-            if better(cost, c, best_cost, best):
-                best_cost, best = cost, c
+                costs[c] = FAILED_COST + weight * (counts[0] + counts[1])
+            if better(costs[c], c, best_cost, best):
+                best_cost, best = costs[c], c
     return best
 
 
 @njit(cache=True, error_model="numpy")
 def choose_serial(states, ps, references_m, candidates, hold, horizon, weight, first, chosen):
     """:func:`choose_row` for every row, one after the other; result in ``chosen``."""
+    costs = np.empty(candidates.shape[0])
     for r in range(states.shape[0]):
         chosen[r] = choose_row(
-            states[r], ps[r], references_m[r], candidates, hold, horizon, weight, first[r]
-        )
+            states[r], ps[r], references_m[r], candidates, hold, horizon, weight, first[r],
+            True, costs,
+        )  # fmt: skip
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
@@ -338,8 +344,9 @@ def choose_parallel(states, ps, references_m, candidates, hold, horizon, weight,
     """:func:`choose_row` for every row, rows in parallel (``numba.prange``)."""
     for r in prange(states.shape[0]):
         chosen[r] = choose_row(
-            states[r], ps[r], references_m[r], candidates, hold, horizon, weight, first[r]
-        )
+            states[r], ps[r], references_m[r], candidates, hold, horizon, weight, first[r],
+            True, np.empty(candidates.shape[0]),
+        )  # fmt: skip
 
 
 @njit(cache=True, error_model="numpy")
@@ -354,3 +361,51 @@ def reference_costs(y0, p, reference_m, candidates, hold, horizon, weight, out):
             y0.copy(), np.zeros(2, dtype=np.int64), p, reference_m, candidates[c], 0, 0.0, 0,
             True, hold, horizon, weight, np.inf, one, candidates.shape[0], scratch,
         )  # fmt: skip
+
+
+@njit(cache=True, error_model="numpy")
+def first_period_states(y0, p, candidates, states, counts, status):
+    """The end state of period 1 of every non-zero candidate by way of the shared on-phase
+    (:func:`segment` forks, then :func:`period`), as :func:`choose_row` computes it: for
+    tests against ``step_period``. Rows of zero duties are left untouched."""
+    m = candidates.shape[0]
+    scratch = _scratch()
+    prd = p[L.PC_PERIOD]
+    one = np.empty(1, dtype=np.int64)
+    for sign in (1.0, -1.0):
+        count = 0
+        for i in range(m):
+            if candidates[i] * sign > 0.0:
+                count += 1
+        if count == 0:
+            continue
+        members = np.empty(count, dtype=np.int64)
+        ends = np.empty(count)
+        count = 0
+        for i in range(m):
+            if candidates[i] * sign > 0.0:
+                members[count] = i
+                ends[count] = max(sign * candidates[i], 0.0) * prd
+                count += 1
+        forks = np.empty((count, FORK_SIZE))
+        fork_counts = np.zeros((count, 2), dtype=np.int64)
+        y = y0.copy()
+        shared = np.zeros(2, dtype=np.int64)
+        code, forked = segment(
+            y, p, 0.0, 0, True, ends, sign > 0.0, sign < 0.0, shared, forks, fork_counts, 0.0,
+            0.0, np.inf, members, m, scratch,
+        )  # fmt: skip
+        for j in range(count):
+            c = members[j]
+            if j >= forked:
+                status[c] = -STATUS_TOO_MANY_STEPS
+                continue
+            u = candidates[c]
+            states[c] = forks[j, : L.N_STATE]
+            counts[c] = fork_counts[j]
+            one[0] = c
+            status[c] = period(
+                states[c], p, max(u, 0.0), max(-u, 0.0), 1, forks[j, FORK_T],
+                int(forks[j, FORK_STEPS]), forks[j, FORK_QUIET] > 0.5, counts[c], 0.0, 0.0,
+                np.inf, one, m, scratch,
+            )  # fmt: skip

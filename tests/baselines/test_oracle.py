@@ -1,0 +1,291 @@
+"""The fast oracle search is exact: same plant periods, same costs, same choice.
+
+References: ``data/reference_actions.npz`` (the per-candidate oracle of commit 64b1dec on three
+short episodes: true state, parameters, reference and chosen duty of every period) and the old
+oracle loop in :mod:`per_row_reference` (every candidate simulated over the whole horizon with
+``step_period``) on fresh states, configs and envs.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+from pathlib import Path
+
+import gymnasium as gym
+import numba
+import numpy as np
+import pytest
+
+from baselines import config_from_dict
+from baselines.lookahead import (
+    _scratch,
+    choose_parallel,
+    choose_row,
+    choose_serial,
+    first_period_states,
+    period,
+)
+from baselines.oracle import OracleConfig, OracleController
+from pneumo_env.params import PlantParams
+from pneumo_env.physics import layout as L
+from pneumo_env.physics.integrator import N_TRACE_COLS, step_period
+
+HERE = Path(__file__).parent
+DATA = np.load(HERE / "data" / "reference_actions.npz")
+META = json.loads(str(DATA["meta"]))
+RUNS = list(enumerate(META["oracle"]))
+
+
+def load_reference():
+    spec = importlib.util.spec_from_file_location(
+        "per_row_reference", HERE / "per_row_reference.py"
+    )
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+REF = load_reference()
+
+
+def recorded_run(o: int):
+    return (DATA[f"oracle{o}_state"], DATA[f"oracle{o}_p"], DATA[f"oracle{o}_reference"],
+            DATA[f"oracle{o}_duty"])  # fmt: skip
+
+
+def full_costs(config: OracleConfig, y0: np.ndarray, p: np.ndarray, ref_m: float) -> np.ndarray:
+    """The old loop's J of every candidate (each simulated over the whole horizon)."""
+    cands = REF.sorted_candidates(config)
+    costs = np.empty(len(cands))
+    c = config
+    REF.lookahead_costs(y0, p, ref_m, cands, c.hold_periods, c.horizon, c.opening_weight, costs)
+    return costs
+
+
+def fast(config: OracleConfig, y0, p, ref_m, first: int = 0, prune: bool = True):
+    """(choice, costs) of the fast search."""
+    cands = REF.sorted_candidates(config)
+    costs = np.empty(len(cands))
+    c = config
+    best = choose_row(y0, p, ref_m, cands, c.hold_periods, c.horizon, c.opening_weight, first,
+                      prune, costs)  # fmt: skip
+    return best, costs
+
+
+def test_period_is_step_period_bit_for_bit() -> None:
+    """The resumable period with early termination off is the integrator's step_period."""
+    rng = np.random.default_rng(0)
+    scratch = _scratch()
+    index = np.zeros(1, dtype=np.int64)
+    checked = 0
+    for o, _ in RUNS:
+        states, ps, _, _ = recorded_run(o)
+        for k in range(0, len(states), 5):
+            y = states[k].copy()
+            for ds, de in ((rng.uniform(), 0.0), (0.0, rng.uniform()), (1.0, 0.0), (0.0, 1.0),
+                           (rng.uniform(), rng.uniform()), (0.0, 0.0)):  # fmt: skip
+                ya, yb = y.copy(), y.copy()
+                ca, cb = np.zeros(2, np.int64), np.zeros(2, np.int64)
+                status = step_period(ya, ps[k], ds, de, ca, np.empty((0, N_TRACE_COLS)),
+                                     np.zeros(1, np.int64))  # fmt: skip
+                got = period(yb, ps[k], ds, de, 0, 0.0, 0, True, cb, 0.0, 0.0, np.inf, index, 1,
+                             scratch)  # fmt: skip
+                assert got == min(status, 0)
+                assert np.array_equal(ya.view(np.int64), yb.view(np.int64))
+                assert np.array_equal(ca, cb)
+                y = ya  # walk on: states with plungers in flight, a moving piston
+                checked += 1
+    assert checked > 500
+
+
+@pytest.mark.parametrize("o,run", RUNS, ids=[f"{r['env_id']}-{r['seed']}" for _, r in RUNS])
+def test_choice_equals_recorded_oracle(o: int, run: dict) -> None:
+    config = config_from_dict(OracleConfig, run["config"])
+    cands = REF.sorted_candidates(config)
+    states, ps, refs, duties = recorded_run(o)
+    n = len(states)
+    ref_m = refs.astype(np.float64) * ps[:, L.PC_X_CYL_MAX]
+    rng = np.random.default_rng(o)
+    c = config
+    for first in (np.zeros(n, np.int64), rng.integers(0, len(cands), n)):
+        chosen = np.empty(n, dtype=np.int64)
+        choose_serial(states, ps, ref_m, cands, c.hold_periods, c.horizon, c.opening_weight,
+                      first, chosen)  # fmt: skip
+        assert np.array_equal(cands[chosen].astype(np.float32), duties)
+    assert len(np.unique(duties)) >= 3  # the episodes hold, move and saturate
+
+
+VARIANTS = [
+    {"hold_periods": 2, "horizon": 5, "opening_weight": 0.0},
+    {"horizon": 3, "opening_weight": 0.5},
+    {"hold_periods": 3, "horizon": 3},
+    {"candidates": (0.0, -0.0, 0.3, 0.3, -0.3, 0.2501, 0.25, 1.0, -1.0, 0.05), "horizon": 6},
+    {"candidates": tuple(np.round(np.linspace(-1, 1, 101), 3).tolist()), "horizon": 4},
+    {"candidates": (0.0,)},
+]
+
+
+def sample_states(step: int = 12):
+    """(state, parameters, reference [m]) from the recorded episodes, some with a reference
+    far away (large duties win)."""
+    rng = np.random.default_rng(1)
+    for o, _ in RUNS:
+        states, ps, refs, _ = recorded_run(o)
+        for k in range(0, len(states), step):
+            ref_m = float(refs[k]) * ps[k, L.PC_X_CYL_MAX]
+            if k % (3 * step) == 0:
+                ref_m = float(rng.uniform(0, 1)) * ps[k, L.PC_X_CYL_MAX]
+            yield states[k], ps[k], ref_m
+
+
+@pytest.mark.parametrize("variant", [{}, *VARIANTS[3:5]])
+def test_shared_on_phase_ends_period_1_in_each_candidates_own_state(variant: dict) -> None:
+    """Forked from the shared on-phase, every candidate ends period 1 in the state (bits),
+    opening count and status that its own step_period gives."""
+    cands = REF.sorted_candidates(OracleConfig(**variant))
+    m = len(cands)
+    for y0, p, _ in sample_states(step=7):
+        states = np.zeros((m, L.N_STATE))
+        counts = np.zeros((m, 2), dtype=np.int64)
+        status = np.zeros(m, dtype=np.int64)
+        first_period_states(y0, p, cands, states, counts, status)
+        for c in np.flatnonzero(cands != 0.0):
+            y, n = y0.copy(), np.zeros(2, dtype=np.int64)
+            u = float(cands[c])
+            code = step_period(y, p, max(u, 0.0), max(-u, 0.0), n, np.empty((0, N_TRACE_COLS)),
+                               np.zeros(1, np.int64))  # fmt: skip
+            assert status[c] == min(code, 0)
+            assert np.array_equal(states[c].view(np.int64), y.view(np.int64)), (c, u)
+            assert np.array_equal(counts[c], n)
+
+
+@pytest.mark.parametrize("variant", [{}, *VARIANTS])
+def test_shared_on_phase_gives_every_candidates_cost_bit_for_bit(variant: dict) -> None:
+    """Without early termination every J equals the full per-candidate simulation's."""
+    config = OracleConfig(**variant)
+    for y0, p, ref_m in sample_states(step=25):
+        want = full_costs(config, y0, p, ref_m)
+        best, got = fast(config, y0, p, ref_m, prune=False)
+        assert np.array_equal(got.view(np.int64), want.view(np.int64))
+        assert best == int(np.argmin(want))
+
+
+@pytest.mark.parametrize("variant", [{}, *VARIANTS])
+def test_early_termination_only_drops_candidates_that_lose(variant: dict) -> None:
+    config = OracleConfig(**variant)
+    rng = np.random.default_rng(2)
+    n_cands = len(config.candidates)
+    stopped = 0
+    for y0, p, ref_m in sample_states(step=12):
+        want = full_costs(config, y0, p, ref_m)
+        best, got = fast(config, y0, p, ref_m, first=int(rng.integers(0, n_cands)))
+        assert best == int(np.argmin(want))
+        kept = np.isfinite(got)
+        assert np.array_equal(got[kept], want[kept])  # complete costs are exact
+        lose = want[~kept]  # each stopped one is worse, or ties from behind
+        assert np.all((lose > want[best]) | ((lose == want[best]) & (np.flatnonzero(~kept) > best)))
+        stopped += int((~kept).sum())
+    if n_cands > 1:
+        assert stopped > 0  # the saving happens
+
+
+def test_parallel_rows_equal_serial_rows() -> None:
+    states = np.concatenate([recorded_run(o)[0][::10] for o, _ in RUNS])
+    ps = np.concatenate([recorded_run(o)[1][::10] for o, _ in RUNS])
+    refs = np.concatenate([recorded_run(o)[2][::10] for o, _ in RUNS])
+    ref_m = refs.astype(np.float64) * ps[:, L.PC_X_CYL_MAX]
+    cands = REF.sorted_candidates(OracleConfig())
+    first = np.random.default_rng(2).integers(0, len(cands), len(states))
+    a, b = np.empty(len(states), np.int64), np.empty(len(states), np.int64)
+    choose_serial(states, ps, ref_m, cands, 1, 8, 0.02, first, a)
+    choose_parallel(states, ps, ref_m, cands, 1, 8, 0.02, first, b)
+    assert np.array_equal(a, b)
+
+
+THREADS = sorted({1, min(2, numba.config.NUMBA_NUM_THREADS)})
+
+
+@pytest.mark.parametrize("threads", THREADS)
+def test_batched_oracle_on_the_vector_env_equals_per_row_reference(threads: int) -> None:
+    """observe() takes a vector env's state arrays and parameter list; each row's duty is the
+    old oracle's for that sub-env's state (randomised plants, an autoreset inside)."""
+    config = OracleConfig()
+    previous = numba.get_num_threads()
+    numba.set_num_threads(threads)
+    env = gym.make_vec("PneumoActuatorRandomized-v1", num_envs=3, max_episode_steps=25)
+    try:
+        oracle = OracleController(config).bind(env)
+        obs, info = env.reset(seed=4)
+        starts = np.ones(3, dtype=bool)
+        for _ in range(35):
+            oracle.observe(env, info)
+            action, _ = oracle.predict(obs, None, starts, True)
+            assert action.shape == (3, 1) and action.dtype == np.float32
+            for i in range(3):
+                state = np.array([info["state"][name][i] for name in L.STATE_NAMES])
+                p = env.params[i].to_array()
+                assert action[i, 0] == REF.oracle_duty(config, state, p, obs[i, 1])
+            obs, _, term, trunc, info = env.step(action)
+            starts = term | trunc
+    finally:
+        env.close()
+        numba.set_num_threads(previous)
+
+
+def test_single_env_oracle_equals_per_row_reference() -> None:
+    config = OracleConfig()
+    env = gym.make("PneumoActuatorRandomized-v1", disable_env_checker=True)
+    oracle = OracleController(config).bind(env)
+    obs, info = env.reset(seed=8)
+    for k in range(30):
+        oracle.observe(env, info)
+        action, _ = oracle.predict(obs, None, np.array([k == 0]), True)
+        assert action.shape == (1,)
+        state = np.array([info["state"][name] for name in L.STATE_NAMES])
+        p = env.unwrapped.params.to_array()
+        assert action[0] == REF.oracle_duty(config, state, p, obs[1])
+        obs, _, _, _, info = env.step(action)
+    env.close()
+
+
+def test_observe_converts_each_sub_envs_parameters_once() -> None:
+    env = gym.make_vec("PneumoActuatorRandomized-v1", num_envs=2)
+    oracle = OracleController()
+    _, info = env.reset(seed=0)
+    oracle.observe(env, info)
+    first = oracle._ps.copy()
+    for i in range(2):
+        assert np.array_equal(oracle._ps[i], env.params[i].to_array())
+    assert not np.array_equal(first[0], first[1])  # randomised: each row its own plant
+    _, info = env.reset(seed=1)
+    oracle.observe(env, info)
+    for i in range(2):
+        assert np.array_equal(oracle._ps[i], env.params[i].to_array())
+    assert oracle._states.shape == (2, L.N_STATE)
+    env.close()
+
+
+def test_observe_without_parameters_keeps_the_constructors() -> None:
+    params = PlantParams()
+    oracle = OracleController(params=params)
+    info = {"state": {name: 0.0 for name in L.STATE_NAMES}}
+    oracle.observe(object(), info)
+    assert np.array_equal(oracle._ps[0], params.to_array())
+
+
+def test_oracle_needs_observe_and_matching_rows() -> None:
+    oracle = OracleController()
+    obs = np.array([0.1, 0.2, 0.1, 0.0], np.float32)
+    with pytest.raises(RuntimeError, match="observe"):
+        oracle.predict(obs)
+    info = {"state": {name: np.zeros(2) for name in L.STATE_NAMES}}
+    oracle.observe(object(), info)
+    with pytest.raises(ValueError, match="2 plant states for 3 rows"):
+        oracle.predict(np.stack([obs] * 3))
+
+    class TwoParams:
+        params = [PlantParams()] * 3
+
+    with pytest.raises(ValueError, match="3 entries for 2 plant states"):
+        oracle.observe(TwoParams(), info)
