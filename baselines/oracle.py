@@ -14,10 +14,11 @@ with r the reference *held at its present value* (the oracle does not see the fu
 reference), x_k the true piston position at the end of period k and openings(u) the valve
 openings the plant counts in the horizon (w_open = ``opening_weight``, default 0.02, in
 fraction of stroke × period per opening). It applies the u with the smallest J; ties go to
-the candidate first in the order of increasing |u| (stable: −u before +u), so u = 0 wins
-every tie with it. The search is exact but cheap (:mod:`baselines.lookahead`: early
-termination, a shared on-phase per valve, rows in parallel): it returns the choice of
-simulating all candidates in full, bit for bit.
+the candidate first in the order of increasing |u| (a stable sort of the configured grid:
+on the default grid −u before +u), so u = 0 wins every tie with it. The search is exact but
+cheap (:mod:`baselines.lookahead`: early termination, a shared on-phase per valve, rows
+optionally in parallel): it returns the choice of simulating all candidates in full, bit
+for bit.
 
 What it is not: an upper bound
 ------------------------------
@@ -28,16 +29,25 @@ beat the oracle on (4.1)/(4.2):
   constant one, and it cannot start a move before a step;
 * its horizon is short (8 periods) and its plan is one pulse then coasting: a sequence of
   pulses, or a pulse whose benefit shows after 160 ms, is invisible to it;
-* its grid is coarse (0.05 duty): near the opening threshold (≈ 0.2-0.35) the piston's
-  response to a 0.05 step in duty is large, so the best small correction is often not on
-  the grid;
+* its grid is coarse (0.05 duty) where it matters: a valve opens only above ≈ 0.2-0.3 duty,
+  and the piston's response to one more 0.05 there is large, so the best small correction
+  is often between two grid points (``docs/controllers.md``: a 0.01 grid in 0.15-0.40
+  lowered its error by ≈ 20 % at 3× the cost);
 * J trades position error against openings (w_open) and sums |e| over the horizon, while
   (4.1) is the mean |e| over the cycle with openings counted apart.
 
-Measured (``PneumoDrivingCase-v1``, nominal plant, first 300 s, seed 0; the command is in
-``docs/controllers.md``): the oracle reaches a mean relative error (4.1) of ORACLE_MRE % with
-ORACLE_OPENINGS openings, P + feedforward (tuned config) PFF_MRE % with PFF_OPENINGS: the
-realisable controller is better on (4.1), the oracle spends fewer openings.
+Measured, first 300 s of the driving case, seed 0, the tuned configs of commit 64b1dec
+(tuned on the v0 plant), (4.1) / (4.2) / openings:
+
+* v0 plant (``run_episode(policy, "PneumoDrivingCase-v0", n_steps=15000)``,
+  :mod:`pneumo_env.evaluation.runner`): oracle 0.158 % / 13.2 % / 158, P + feedforward
+  0.108 % / 28.4 % / 214, PID 0.146 % / 14.5 % / 220;
+* v1 plant (``python -m pneumo_env.evaluation.cli --policies oracle pid fuzzy_i p_feedforward
+  --scenarios driving --duration 300``): oracle 0.162 % / 13.5 % / 170, PID 0.119 % /
+  13.7 % / 254, fuzzy-I 0.147 % / 14.6 % / 246.
+
+Realisable controllers beat it on the mean error (4.1); it keeps the largest error (4.2) and
+the opening count low, which is what J weighs.
 
 State source
 ------------
@@ -95,14 +105,25 @@ class OracleController(ClassicController):
     Args:
         config: the oracle's config (default :class:`OracleConfig`).
         params: plant parameters used until :meth:`observe` sees an env that has them.
+        parallel: search the rows of a batch in parallel (``numba.prange``, numba's thread
+            count). Off by default: on a machine whose cores are busy (other processes, Ray
+            workers) numba's default OpenMP layer spins and a 2-thread search measured 2-4×
+            slower than the serial one (``benchmarks/bench_controllers.py``); the choice is the
+            same either way.
     """
 
     name = "oracle"
     state_columns = ("previous_choice",)
     """The candidate chosen last period (evaluated first: it only speeds up the search)."""
 
-    def __init__(self, config: OracleConfig | None = None, params: PlantParams | None = None):
+    def __init__(
+        self,
+        config: OracleConfig | None = None,
+        params: PlantParams | None = None,
+        parallel: bool = False,
+    ) -> None:
         super().__init__(config or OracleConfig())
+        self.parallel = bool(parallel)
         c = self.config
         order = np.argsort(np.abs(np.array(c.candidates)), kind="stable")
         self._candidates = np.array(c.candidates, dtype=np.float64)[order]
@@ -162,7 +183,8 @@ class OracleController(ClassicController):
         reference_m = obs[:, self.layout.reference].astype(np.float64) * self._ps[:, L.PC_X_CYL_MAX]
         first = state[:, 0].astype(np.int64)
         chosen = np.empty(n, dtype=np.int64)
-        choose = choose_parallel if n > 1 and numba.get_num_threads() > 1 else choose_serial
+        parallel = self.parallel and n > 1 and numba.get_num_threads() > 1
+        choose = choose_parallel if parallel else choose_serial
         choose(
             self._states, self._ps, reference_m, self._candidates, c.hold_periods, c.horizon,
             c.opening_weight, first, chosen,

@@ -15,8 +15,10 @@ Oracle: :class:`~baselines.oracle.OracleController` on ``PneumoActuator-v1`` (ra
 seed 0), ``observe`` + ``predict`` timed per PWM period (the env's step is not counted),
 best of ``--repeats``; for ``--oracle-envs`` n > 1 on ``gym.make_vec(ID, num_envs=n)`` (an
 implementation that controls one env only prints ``n/a``), per period of all n envs and per
-env. With numba's parallel layer, ``--threads`` sets ``numba.set_num_threads`` (wall time is
-then the figure that can improve; CPU time is printed beside it).
+env: serially, then with ``OracleController.parallel`` (rows in ``numba.prange``) at each
+``--threads`` count (``numba.set_num_threads``; wall time is the figure that can improve, CPU
+time is printed beside it; ``NUMBA_THREADING_LAYER=workqueue`` avoids OpenMP's spinning on a
+busy machine).
 
 The script uses only the public API, so the same file measures an older checkout:
 ``PYTHONPATH=<old checkout> python benchmarks/bench_controllers.py``.
@@ -25,10 +27,13 @@ The script uses only the public API, so the same file measures an older checkout
 from __future__ import annotations
 
 import argparse
+import contextlib
 import time
+from dataclasses import replace
 from typing import Any
 
 import gymnasium as gym
+import numba
 import numpy as np
 
 import pneumo_env  # noqa: F401  (registers the IDs)
@@ -60,10 +65,7 @@ def observations(n_steps: int, n_rows: int, dim: int, seed: int = 0) -> np.ndarr
 
 def make_controller(name: str) -> Any:
     if name == "fuzzy_i_exact":
-        cfg = make_config("fuzzy_i")
-        from dataclasses import replace
-
-        return FuzzyIController(replace(cfg, map_errors=0))
+        return FuzzyIController(replace(make_config("fuzzy_i"), map_errors=0))
     return make_policy(name)
 
 
@@ -85,9 +87,15 @@ def time_controller(name: str, n_rows: int, n_steps: int, repeats: int) -> float
     return 1e6 * best / (n_steps * n_rows)
 
 
-def time_oracle(n_envs: int, n_periods: int, repeats: int) -> tuple[float, float] | None:
+def time_oracle(
+    n_envs: int, n_periods: int, repeats: int, parallel: bool = False
+) -> tuple[float, float] | None:
     """Best (wall, CPU) ms of observe + predict per period of all ``n_envs`` envs."""
     oracle = make_policy("oracle")
+    if parallel:
+        if not hasattr(oracle, "parallel"):
+            return None
+        oracle.parallel = True
     env = (
         gym.make(ORACLE_ID, disable_env_checker=True)
         if n_envs == 1
@@ -137,24 +145,26 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{name:24s}" + "".join(f"{c:10.2f}" for c in cells), flush=True)
     if args.no_oracle:
         return 0
-    import numba
-
     print(f"\noracle on {ORACLE_ID}, ms per period (observe + predict), best of repeats")
-    for threads in args.threads:
-        if threads > numba.config.NUMBA_NUM_THREADS:
-            continue
+    runs = [(1, False)] + [(t, True) for t in args.threads if t <= numba.config.NUMBA_NUM_THREADS]
+    for threads, parallel in runs:
         numba.set_num_threads(threads)
+        mode = f"parallel, {threads} thread(s)" if parallel else "serial"
         for n in args.oracle_envs:
-            r = time_oracle(n, args.oracle_periods, args.repeats)
+            if parallel and n == 1:
+                continue  # rows are what runs in parallel
+            r = time_oracle(n, args.oracle_periods, args.repeats, parallel)
             if r is None:
-                print(f"threads={threads} envs={n:3d}: n/a (single environment only)")
+                print(f"{mode:24s} envs={n:3d}: n/a (single env only / no parallel search)")
                 continue
             wall, cpu = r
             print(
-                f"threads={threads} envs={n:3d}: {wall:7.3f} ms wall, {cpu:7.3f} ms CPU per "
-                f"period; per env {wall / n:7.3f} ms wall, {cpu / n:7.3f} ms CPU",
+                f"{mode:24s} envs={n:3d}: {wall:7.3f} ms wall, {cpu:7.3f} ms CPU per period; "
+                f"per env {wall / n:7.3f} ms wall, {cpu / n:7.3f} ms CPU",
                 flush=True,
             )
+    with contextlib.suppress(ValueError):  # raised if no parallel region ran
+        print(f"numba threading layer: {numba.threading_layer()}")
     return 0
 
 

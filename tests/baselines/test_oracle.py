@@ -215,7 +215,7 @@ def test_batched_oracle_on_the_vector_env_equals_per_row_reference(threads: int)
     numba.set_num_threads(threads)
     env = gym.make_vec("PneumoActuatorRandomized-v1", num_envs=3, max_episode_steps=25)
     try:
-        oracle = OracleController(config).bind(env)
+        oracle = OracleController(config, parallel=threads > 1).bind(env)
         obs, info = env.reset(seed=4)
         starts = np.ones(3, dtype=bool)
         for _ in range(35):
