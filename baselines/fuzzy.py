@@ -114,6 +114,47 @@ class FuzzyConfig:
         check_field(o, "map_positions", self.map_positions, 2, 100_000)
 
 
+@njit(cache=True, error_model="numpy")
+def _clip01(v):
+    """``np.clip(v, 0, 1)`` of one value (a NaN passes through)."""
+    if math.isnan(v):
+        return v
+    return 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
+
+
+@njit(cache=True, error_model="numpy")
+def _ramp(x, lo, hi):
+    """:func:`ramp` of one value, the same arithmetic."""
+    return _clip01((x - lo) / (hi - lo))
+
+
+@njit(cache=True, error_model="numpy")
+def _triangle(x, a, b, c):
+    """:func:`triangle` of one value, the same arithmetic (the smaller side, NaN first)."""
+    left = (x - a) / (b - a)
+    right = (c - x) / (c - b)
+    if math.isnan(left) or math.isnan(right):
+        return math.nan
+    return _clip01(left if left < right else right)
+
+
+@njit(cache=True, error_model="numpy")
+def rule_strengths(e, y, mf, out):
+    """μ of the six rules' premises (6.4.6) at each point (e[i], y[i]), into ``out`` (n, 6).
+
+    ``mf``: e_zero, e_medium (3), e_big (2), y_big (2) of :class:`FuzzyConfig`.
+    """
+    for i in range(e.shape[0]):
+        pm = _triangle(e[i], mf[1], mf[2], mf[3])
+        py = _ramp(y[i], mf[6], mf[7])
+        out[i, 0] = _ramp(e[i], mf[4], mf[5])  # 1: e big positive -> u big (supply)
+        out[i, 1] = pm  # 2: e medium positive -> u medium
+        out[i, 2] = _triangle(e[i], -mf[0], 0.0, mf[0])  # 3: e zero -> u zero
+        out[i, 3] = _triangle(-e[i], mf[1], mf[2], mf[3])  # 4: e medium negative (exhaust)
+        out[i, 4] = _ramp(-e[i], mf[4], mf[5])  # 5: e big negative -> u big (exhaust)
+        out[i, 5] = py if py < pm else pm  # 6: e medium positive and y big -> u big
+
+
 class FuzzyInference:
     """The exact inference: rule strengths, ν(u) of (6.16) and the centre of gravity (6.14)."""
 
@@ -129,25 +170,16 @@ class FuzzyInference:
         z = triangle(self.u, -c.u_zero, 0.0, c.u_zero)
         # rows: ν1 … ν6 output sets (rule 6 also concludes uPB)
         self.output_sets = np.stack([pb, pm, z, nm, nb, pb])
+        self._mf = np.array([c.e_zero, *c.e_medium, *c.e_big, *c.y_big], dtype=np.float64)
 
     def strengths(self, e: np.ndarray | float, y: np.ndarray | float) -> np.ndarray:
         """μ of each rule's premise at (e, y): shape (6,) for scalars, (n, 6) for n points."""
-        c = self.config
-        e = np.asarray(e, dtype=np.float64)
-        y = np.asarray(y, dtype=np.float64)
-        pm = triangle(e, *c.e_medium)
-        py = ramp(y, *c.y_big)
-        return np.stack(
-            [
-                ramp(e, *c.e_big),  # 1: e is big and positive -> u big (supply)
-                pm,  # 2: e medium positive -> u medium
-                triangle(e, -c.e_zero, 0.0, c.e_zero),  # 3: e zero -> u zero
-                triangle(-e, *c.e_medium),  # 4: e medium negative -> u medium (exhaust)
-                ramp(-e, *c.e_big),  # 5: e big negative -> u big (exhaust)
-                np.where(py < pm, py, pm),  # 6: e medium positive and y big -> u big
-            ],
-            axis=-1,
+        e_arr = np.asarray(e, dtype=np.float64)
+        out = np.empty((e_arr.size, 6))
+        rule_strengths(
+            e_arr.reshape(-1), np.asarray(y, dtype=np.float64).reshape(-1), self._mf, out
         )
+        return out.reshape(*e_arr.shape, 6)
 
     def outputs(self, e: np.ndarray, y: np.ndarray) -> np.ndarray:
         """Signed duty in [−1, 1] by (6.10), (6.16) and (6.14) at n points (float64 (n,))."""
