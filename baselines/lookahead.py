@@ -23,8 +23,10 @@ Three savings, each exact:
    continues alone from that exact loop state (:func:`segment`). Early termination applies
    to the shared part too (the candidates still in it have the same partial cost).
 3. **Order and rows.** The previous period's choice and u = 0 are evaluated first, so the
-   bound is tight early; rows (environments) are independent and run in parallel
-   (:func:`choose_parallel`, ``numba.prange``); the order never changes the choice.
+   bound is tight early (the order never changes the choice). Rows (environments) are
+   independent: :func:`choose_serial` runs them one after the other, :func:`choose_parallel`
+   in ``numba.prange`` (the candidates of one row stay sequential: the bound and the shared
+   on-phase are).
 
 :func:`segment` and :func:`period` are ``advance_segment`` and ``step_period`` of
 :mod:`pneumo_env.physics.integrator` without the trace, resumable from a loop state and
