@@ -180,7 +180,7 @@ def test_batched_equals_per_row_reference_on_random_configs(name: str, seed: int
             "sample_time_s": float(rng.choice([0.02, 0.01])),
         }
         new, ref = build(case), build(case, reference=True)
-        for rows in (1, 2, 5, 17):
+        for rows in (1, 2, 5, 17, 64):
             obs = random_sequence(rng, 60, rows, new.layout.size)
             starts = rng.uniform(size=(60, rows)) < 0.05
             given = rng.uniform(size=60) < 0.8
