@@ -47,7 +47,8 @@ def bits(a: np.ndarray) -> np.ndarray:
 
 def build(case: dict, reference: bool = False):
     layout = ObservationLayout.from_env_kwargs(case["env_kwargs"])
-    controller_cls, config_cls = CONTROLLERS[case["name"]]
+    entry = CONTROLLERS[case["name"]]  # (policy class, config class, ...)
+    controller_cls, config_cls = entry[0], entry[1]
     config = config_from_dict(config_cls, case["config"])
     if reference:
         return ROW_CONTROLLERS[case["name"]](config, layout, case["sample_time_s"])
