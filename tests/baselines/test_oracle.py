@@ -50,8 +50,11 @@ REF = load_reference()
 
 
 def recorded_run(o: int):
-    return (DATA[f"oracle{o}_state"], DATA[f"oracle{o}_p"], DATA[f"oracle{o}_reference"],
-            DATA[f"oracle{o}_duty"])  # fmt: skip
+    """States, parameter vectors (rebuilt from the recorded PlantParams), references, duties."""
+    states = DATA[f"oracle{o}_state"]
+    p = PlantParams.from_dict(META["oracle"][o]["params"]).to_array()
+    ps = np.ascontiguousarray(np.broadcast_to(p, (len(states), p.size)))
+    return states, ps, DATA[f"oracle{o}_reference"], DATA[f"oracle{o}_duty"]
 
 
 def full_costs(config: OracleConfig, y0: np.ndarray, p: np.ndarray, ref_m: float) -> np.ndarray:

@@ -9,9 +9,10 @@ It writes ``reference_actions.npz`` beside this file: seeded observation sequenc
 1, 3 and 6 rows, a batch that changes size, random episode starts), the explicit configs (the
 tuned YAML files are not used), and the actions the controllers of that commit returned; the
 fuzzy inference at random points and its maps; and the oracle's chosen duty with the true
-plant state, parameter vector and reference of every period of three short episodes. Only the
-public API of that commit is used, plus the oracle's private ``_state`` and ``_p`` (its
-inputs).
+plant state and reference of every period of three short episodes, with each episode's plant
+parameters as ``PlantParams.to_dict()`` (not the parameter vector, whose layout may grow).
+Only the public API of that commit is used, plus the oracle's private ``_state`` and ``_p``
+(its inputs).
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ from baselines import CONTROLLERS, config_from_dict
 from baselines.fuzzy import FuzzyConfig, FuzzyInference, FuzzyMap
 from baselines.oracle import OracleConfig, OracleController
 from pneumo_env.envs.observation import ObservationLayout
-from pneumo_env.physics import layout as L
+from pneumo_env.params import PlantParams
 
 OUT = Path(__file__).with_name("reference_actions.npz")
 STEPS = 200
@@ -228,20 +229,23 @@ def record_oracle(out: dict[str, np.ndarray]) -> list[dict]:
         obs, info = env.reset(seed=seed)
         oracle.reset()
         oracle.observe(env, info)
-        states, ps, refs, duties = [], [], [], []
+        params = env.unwrapped.params
+        as_json = json.loads(json.dumps(params.to_dict()))
+        p = PlantParams.from_dict(as_json).to_array()  # the dict gives back the same vector
+        states, refs, duties = [], [], []
         for k in range(ORACLE_PERIODS):
+            assert env.unwrapped.params is params and np.array_equal(oracle._p, p)
             states.append(oracle._state.copy())
-            ps.append(oracle._p.copy())
             refs.append(obs[1])
             action, _ = oracle.predict(obs, None, np.array([k == 0]), True)
             duties.append(action[0])
             obs, _, _, _, info = env.step(action)
             oracle.observe(env, info)
         env.close()
-        out[f"oracle{o}_state"], out[f"oracle{o}_p"] = np.array(states), np.array(ps)
+        out[f"oracle{o}_state"] = np.array(states)
         out[f"oracle{o}_reference"] = np.array(refs, dtype=np.float32)
         out[f"oracle{o}_duty"] = np.array(duties, dtype=np.float32)
-        meta.append({"env_id": env_id, "seed": seed, "config": cfg, "n_state": L.N_STATE})
+        meta.append({"env_id": env_id, "seed": seed, "config": cfg, "params": as_json})
     return meta
 
 
