@@ -49,12 +49,13 @@ from pneumo_env.physics.integrator import (
     STATUS_NONFINITE,
     STATUS_TOO_MANY_STEPS,
     _is_quiet,
+    coil_voltage,
     event_step,
     guards,
     project,
     quiet_advance,
 )
-from pneumo_env.physics.rhs import FLYING, M_EXH, M_PISTON_HELD, M_SUP, N_MODES, determine_modes
+from pneumo_env.physics.rhs import determine_modes
 
 ABORTED = -3
 """Status of a candidate stopped early: it can no longer be chosen."""
@@ -108,8 +109,8 @@ def segment(y, p, t, steps, quiet_ok, ends, on_sup, on_exh, counts, forks, fork_
     ws, out, modes, g0, g1, y_pre = scratch
     m = ends.shape[0]
     t1 = ends[m - 1]
-    v_sup = p[L.VP_V_ON] if on_sup else p[L.VP_V_OFF]
-    v_exh = p[L.NV + L.VP_V_ON] if on_exh else p[L.NV + L.VP_V_OFF]
+    v_sup = coil_voltage(p, L.SUPPLY, on_sup)
+    v_exh = coil_voltage(p, L.EXHAUST, on_exh)
     nf = 0
     while True:
         while nf < m - 1 and not ends[nf] - t > 1e-13:  # its loop ends here
@@ -134,10 +135,10 @@ def segment(y, p, t, steps, quiet_ok, ends, on_sup, on_exh, counts, forks, fork_
             continue
         quiet_pre = quiet_ok
         quiet_ok = True
-        flying = modes[M_SUP] == FLYING or modes[M_EXH] == FLYING
+        flying = modes[L.M_SUP] == L.FLYING or modes[L.M_EXH] == L.FLYING
         if flying:
             h = p[L.PC_H_FINE]
-        elif modes[M_PISTON_HELD] == 0:
+        elif modes[L.M_PISTON_HELD] == 0:
             h = p[L.PC_H_PISTON]
         else:
             h = p[L.PC_H_COARSE]
@@ -247,7 +248,7 @@ def better(cost, i, best_cost, best_index):
 def _scratch():
     n = L.N_STATE
     ws = (np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n))
-    modes = np.zeros(N_MODES, dtype=np.int64)
+    modes = np.zeros(L.N_MODES, dtype=np.int64)
     return ws, np.empty(n), modes, np.empty(N_GUARDS), np.empty(N_GUARDS), np.empty(n)
 
 
