@@ -36,6 +36,7 @@ import numpy as np
 from numba import njit
 
 from pneumo_env.physics import layout as L
+from pneumo_env.physics.borrow import borrowed
 from pneumo_env.physics.cylinder import external_force
 from pneumo_env.physics.rhs import (
     FLYING,
@@ -361,6 +362,26 @@ def advance_segment(y, p, t0, t1, on_sup, on_exh, counts, trace, ntrace, ws, out
     return steps
 
 
+# Rows of the float workspace of ``step_period_ws``.
+WORK_K1 = 0  # RK4 stages k1-k4
+WORK_K2 = 1
+WORK_K3 = 2
+WORK_K4 = 3
+WORK_TMP = 4  # RK4 stage state
+WORK_TRY = 5  # trial state of the event location
+WORK_OUT = 6  # state at the end of the substep taken
+WORK_G0 = 7  # guards at the start of the substep
+WORK_G1 = 8  # guards at its end
+N_WORK_ROWS = 9
+N_WORK_COLS = max(L.N_STATE, N_GUARDS)
+
+
+@njit(cache=True, error_model="numpy")
+def new_workspace():
+    """A fresh workspace for :func:`step_period_ws`: (float64 work, int64 modes)."""
+    return np.empty((N_WORK_ROWS, N_WORK_COLS)), np.zeros(N_MODES, dtype=np.int64)
+
+
 @njit(cache=True, error_model="numpy")
 def step_period(y, p, duty_sup, duty_exh, counts, trace, ntrace):
     """Advance the plant state ``y`` in place by one PWM period.
@@ -376,20 +397,66 @@ def step_period(y, p, duty_sup, duty_exh, counts, trace, ntrace):
     Returns:
         Substeps taken (>= 0), or −STATUS_* on failure.
     """
+    work, modes = new_workspace()
+    return step_period_ws(y, p, duty_sup, duty_exh, counts, trace, ntrace, work, modes)
+
+
+@njit(cache=True, error_model="numpy")
+def step_period_ws(y, p, duty_sup, duty_exh, counts, trace, ntrace, work, modes):
+    """:func:`step_period` with a caller-owned workspace (no allocation).
+
+    The arrays are passed on as borrowed views (:mod:`pneumo_env.physics.borrow`):
+    numba then does no atomic reference counting at the call boundaries inside the
+    period, which halves the cost of a period. The results are bit for bit those of
+    :func:`step_period`.
+
+    Args:
+        y, p, duty_sup, duty_exh, counts, trace, ntrace: as :func:`step_period`.
+        work: float64[N_WORK_ROWS, N_WORK_COLS] scratch (contents ignored, overwritten).
+        modes: int64[N_MODES] scratch (reset to zero here).
+        None of the arrays may overlap another.
+
+    Returns:
+        Substeps taken (>= 0), or −STATUS_* on failure.
+
+    Raises:
+        ValueError: ``work`` or ``modes`` is smaller than the shapes above.
+    """
+    if work.shape[0] < N_WORK_ROWS or work.shape[1] < N_WORK_COLS or modes.shape[0] < N_MODES:
+        raise ValueError("step_period_ws: work must be (N_WORK_ROWS, N_WORK_COLS), modes N_MODES")
+    return _step_period(
+        borrowed(y),
+        borrowed(p),
+        duty_sup,
+        duty_exh,
+        borrowed(counts),
+        borrowed(trace),
+        borrowed(ntrace),
+        borrowed(work),
+        borrowed(modes),
+    )
+
+
+@njit(cache=True, error_model="numpy")
+def _step_period(y, p, duty_sup, duty_exh, counts, trace, ntrace, work, modes):
+    """The period itself: three constant-voltage segments cut at the PWM edges."""
     period = p[L.PC_PERIOD]
     t_sup = duty_sup * period  # (2.28a): high for t <= u·T
     t_exh = duty_exh * period
-    edges = np.empty(4)
-    edges[0] = 0.0
-    edges[1] = min(t_sup, t_exh)
-    edges[2] = max(t_sup, t_exh)
-    edges[3] = period
-    n = L.N_STATE
-    ws = (np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n))
-    out = np.empty(n)
-    modes = np.zeros(N_MODES, dtype=np.int64)
-    g0 = np.empty(N_GUARDS)
-    g1 = np.empty(N_GUARDS)
+    edges = (0.0, min(t_sup, t_exh), max(t_sup, t_exh), period)
+    ns = L.N_STATE
+    ws = (
+        work[WORK_K1, :ns],
+        work[WORK_K2, :ns],
+        work[WORK_K3, :ns],
+        work[WORK_K4, :ns],
+        work[WORK_TMP, :ns],
+        work[WORK_TRY, :ns],
+    )
+    out = work[WORK_OUT, :ns]
+    g0 = work[WORK_G0, :N_GUARDS]
+    g1 = work[WORK_G1, :N_GUARDS]
+    modes[:] = 0
     total = 0
     _record(
         trace,
