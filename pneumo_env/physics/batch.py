@@ -4,7 +4,8 @@ The plants of a batch share nothing (each has its own state, parameters, duties,
 and workspace), so the batch is a ``prange`` loop over plants, each plant advanced by
 :func:`~pneumo_env.physics.integrator.step_period_ws` exactly as a single plant would be:
 the results are bit for bit those of stepping every plant alone with ``step_period``, for
-any number of threads. The kernel runs without the GIL.
+any number of threads. The kernels release the GIL (``nogil``), and the worker threads
+never need it.
 
 Threads: by default all ``numba.config.NUMBA_NUM_THREADS`` threads (one per core unless
 the environment variable ``NUMBA_NUM_THREADS`` says otherwise). Choose the number per call
@@ -105,7 +106,7 @@ def _worst(status):
     return worst
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", nogil=True)
 def step_batch_serial(ys, ps, duties, counts, active, status):
     """Advance the plants with ``active[n]`` one period each, one after the other.
 
@@ -130,7 +131,7 @@ def step_batch_serial(ys, ps, duties, counts, active, status):
     return _worst(status)
 
 
-@njit(cache=True, error_model="numpy", parallel=True)
+@njit(cache=True, error_model="numpy", nogil=True, parallel=True)
 def step_batch_parallel(ys, ps, duties, counts, active, status):
     """:func:`step_batch_serial` with the plants spread over ``numba.get_num_threads()`` threads."""
     work = np.empty((ys.shape[0], N_WORK_ROWS, N_WORK_COLS))
@@ -172,8 +173,9 @@ def step_batch_masked(
     if status is None:
         status = np.empty(ys.shape[0], dtype=np.int64)
     _check_batch(ys, ps, duties, counts, active, status)
+    threads = min(threads, ys.shape[0])  # a thread without a plant would only wait
     pid = os.getpid()
-    if threads == 1 or ys.shape[0] < 2 or (_threaded_pid is not None and _threaded_pid != pid):
+    if threads == 1 or (_threaded_pid is not None and _threaded_pid != pid):
         return step_batch_serial(ys, ps, duties, counts, active, status)
     _threaded_pid = pid
     previous = numba.get_num_threads()  # the calling thread's setting, restored below
