@@ -164,9 +164,23 @@ def main() -> None:
     ap.add_argument("--periods", type=int, default=40)
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--count-periods", type=int, default=100)
+    ap.add_argument(
+        "--only",
+        type=int,
+        choices=range(len(VARIANTS)),
+        help="run variant i (0-based, table order) once over --periods, untimed, and exit: "
+        "for `valgrind --tool=callgrind` (subtract a --periods 1 run for start-up)",
+    )
     args = ap.parse_args()
     ys0, ps, duties = _workload(args.plants, args.periods, 0)
     n = args.plants * args.periods
+    if args.only is not None:
+        flags = list(VARIANTS.values())[args.only]
+        _run(flags, ys0, ps, duties[:1])  # compile or load the cache
+        print(
+            f"{list(VARIANTS)[args.only]}: sum of states {_run(flags, ys0, ps, duties)[1].sum()!r}"
+        )
+        return
     for flags in VARIANTS.values():
         _run(flags, ys0, ps, duties[:2])  # compile or load the cache
     reference = _run(next(iter(VARIANTS.values())), ys0, ps, duties)[1]
