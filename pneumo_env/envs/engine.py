@@ -26,6 +26,7 @@ from pneumo_env.envs.observation import ObservationLayout, privileged_constants
 from pneumo_env.envs.options import EnvOptions
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
+from pneumo_env.physics.batch import step_batch_masked
 from pneumo_env.plant import PlantError, rest_state
 from pneumo_env.randomization import episode_summary
 from pneumo_env.reward import REWARD_TERMS
@@ -43,8 +44,11 @@ class EpisodeEngine:
         options: the env options (shared by all episodes).
     """
 
-    def __init__(self, num_envs: int, options: EnvOptions) -> None:
+    def __init__(self, num_envs: int, options: EnvOptions, threads: int | None = 1) -> None:
         self.num_envs = n = num_envs
+        self.threads = threads
+        """Threads of the plant step (1: the fused serial kernel; None: every core, see
+        :func:`pneumo_env.physics.batch.get_batch_threads`). Results do not depend on it."""
         self.options = o = options
         self.base_params: PlantParams = o.params
         a = o.action_dim
@@ -198,10 +202,14 @@ class EpisodeEngine:
             if active[i]:
                 z[i] = rngs[i].standard_normal()
         obs = np.empty_like(self.obs)
-        status = K.engine_step(
-            self.ys, self.ps, self.refs, actions, self._clipped, z, active, self._ep,
-            self._ints, self._hist, self._cfg, self._off, obs, self._bad,
-        )  # fmt: skip
+        threads = self.threads if self.num_envs > 1 else 1
+        if threads == 1:  # one fused call: actions, plants, measurement, reward, observation
+            status = K.engine_step(
+                self.ys, self.ps, self.refs, actions, self._clipped, z, active, self._ep,
+                self._ints, self._hist, self._cfg, self._off, obs, self._bad,
+            )  # fmt: skip
+        else:  # the plants in parallel threads (physics.batch), the rest around it
+            status = self._threaded_step(actions, z, active, obs, threads)
         if status != 0:
             i = int(self._bad[0])
             if status == K.STATUS_NAN_ACTION:
@@ -212,6 +220,29 @@ class EpisodeEngine:
             )
         self.obs = obs
         return obs
+
+    def _threaded_step(
+        self, actions: np.ndarray, z: np.ndarray, active: np.ndarray, obs: np.ndarray,
+        threads: int | None,
+    ) -> int:  # fmt: skip
+        """:func:`kernels.engine_step` with the plant step of :mod:`pneumo_env.physics.batch`
+        (prange over plants); bit for bit the same numbers."""
+        if not K.prepare(actions, self._clipped, active, self._ep, self._ints, self._cfg,
+                         self._off, self._bad):  # fmt: skip
+            return K.STATUS_NAN_ACTION
+        duties = np.empty((self.num_envs, 2))
+        K.copy_duties(self._ep, duties)
+        counts = np.zeros((self.num_envs, 2), dtype=np.int64)
+        status = np.zeros(self.num_envs, dtype=np.int64)
+        step_batch_masked(self.ys, self.ps, duties, counts, active, status, threads)
+        self.counts[:] = counts
+        failed = np.flatnonzero(status)
+        if failed.size:
+            self._bad[0] = failed[0]
+            return -int(status[failed[0]])
+        K.finish(self.ys, self.refs, self._clipped, z, active, self._ep, self._ints, self._hist,
+                 self._cfg, self._off, obs)  # fmt: skip
+        return 0
 
     def ep_row(self, i: int) -> list[float]:
         """Episode ``i``'s scalars as floats, indexed by the ``kernels.EP_*`` columns."""

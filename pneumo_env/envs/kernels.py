@@ -20,7 +20,12 @@ from numba import njit
 
 from pneumo_env.envs.observation import PRIVILEGED_STATES
 from pneumo_env.physics import layout as L
-from pneumo_env.physics.integrator import N_TRACE_COLS, step_period
+from pneumo_env.physics.integrator import (
+    N_TRACE_COLS,
+    N_WORK_COLS,
+    N_WORK_ROWS,
+    step_period_ws,
+)
 
 # ep columns: per-episode scalars
 EP_NOISE_STD = 0  # fraction of stroke, std of this episode's sensor noise
@@ -221,6 +226,14 @@ def finish(ys, refs, clipped, z, active, ep, ints, hist, cfg, off, obs):
 
 
 @njit(cache=True, error_model="numpy")
+def copy_duties(ep, duties):
+    """The (supply, exhaust) duty columns of ``ep`` into a contiguous (N, 2) array."""
+    for i in range(ep.shape[0]):
+        duties[i, 0] = ep[i, EP_DUTY]
+        duties[i, 1] = ep[i, EP_DUTY + 1]
+
+
+@njit(cache=True, error_model="numpy")
 def engine_step(ys, ps, refs, acts, clipped, z, active, ep, ints, hist, cfg, off, obs, bad):
     """One env step of every active row, serially: actions, plant, measurement, reward, obs.
 
@@ -233,14 +246,17 @@ def engine_step(ys, ps, refs, acts, clipped, z, active, ep, ints, hist, cfg, off
         return STATUS_NAN_ACTION
     trace = np.empty((0, N_TRACE_COLS))
     ntrace = np.zeros(1, dtype=np.int64)
+    work = np.empty((N_WORK_ROWS, N_WORK_COLS))  # one workspace, borrowed by every period
+    modes = np.empty(L.N_MODES, dtype=np.int64)
     for i in range(ys.shape[0]):
         if not active[i]:
             continue
         ints[i, I_OPENINGS] = 0
         ints[i, I_OPENINGS + 1] = 0
-        status = step_period(
-            ys[i], ps[i], ep[i, EP_DUTY], ep[i, EP_DUTY + 1], ints[i, I_OPENINGS:], trace, ntrace
-        )
+        status = step_period_ws(
+            ys[i], ps[i], ep[i, EP_DUTY], ep[i, EP_DUTY + 1], ints[i, I_OPENINGS:], trace,
+            ntrace, work, modes,
+        )  # fmt: skip
         if status < 0:
             bad[0] = i
             return status

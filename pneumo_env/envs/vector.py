@@ -64,6 +64,9 @@ class PneumoActuatorVectorEnv(VectorEnv):
         autoreset_mode: ``AutoresetMode.NEXT_STEP`` or ``AutoresetMode.SAME_STEP`` (or their
             string values).
         render_mode: ``None`` or ``"rgb_array"`` (``render()`` returns one frame per sub-env).
+        threads: threads of the plant step (1 ... ``NUMBA_NUM_THREADS``; None: every core,
+            :func:`pneumo_env.physics.batch.get_batch_threads`). 1 runs one fused serial
+            kernel; more step the plants in parallel. The numbers do not depend on it.
         **options: keyword arguments of :class:`~pneumo_env.envs.actuator.PneumoActuatorEnv`
             (unknown ones raise ``TypeError``).
     """
@@ -77,6 +80,7 @@ class PneumoActuatorVectorEnv(VectorEnv):
         max_episode_steps: int = 500,
         autoreset_mode: AutoresetMode | str = AutoresetMode.NEXT_STEP,
         render_mode: str | None = None,
+        threads: int | None = None,
         **options: Any,
     ) -> None:
         if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)):
@@ -106,7 +110,11 @@ class PneumoActuatorVectorEnv(VectorEnv):
         self.autoreset_mode = mode
         self.metadata = {**self.metadata, "autoreset_mode": mode}
         self.render_mode = render_mode
-        self._engine = e = EpisodeEngine(n, self.options)
+        if threads is not None:
+            from pneumo_env.physics.batch import check_threads
+
+            threads = check_threads(threads)
+        self._engine = e = EpisodeEngine(n, self.options, threads)
         self.single_action_space = e.action_space
         self.single_observation_space = e.observation_space
         self.action_space = batch_space(self.single_action_space, n)

@@ -97,8 +97,13 @@ def job_references(job: Job, dt: float) -> tuple[list[np.ndarray], int, str]:
     return [fam.reference(s, steps + 1, dt) for s in job.seeds], steps, fam.name
 
 
-def run_job(job: Job, factory: PolicyFactory | None = None) -> list[dict[str, Any]]:
-    """Run ``job``; one row per seed with its identifiers, metrics and episode parameters."""
+def run_job(
+    job: Job, factory: PolicyFactory | None = None, threads: int | None = None
+) -> list[dict[str, Any]]:
+    """Run ``job``; one row per seed with its identifiers, metrics and episode parameters.
+
+    ``threads``: threads of the vector env's plant step (None: every core; the rows do not
+    depend on it)."""
     from pneumo_env.envs.vector import PneumoActuatorVectorEnv
     from pneumo_env.params import plant_params
 
@@ -111,6 +116,7 @@ def run_job(job: Job, factory: PolicyFactory | None = None) -> list[dict[str, An
     venv = PneumoActuatorVectorEnv(
         n,
         max_episode_steps=steps,
+        threads=threads,
         params=base,
         randomization=job.plant_set,
         episode_steps=steps,
@@ -183,7 +189,7 @@ def default_factory() -> PolicyFactory:
 
 def _run_job_in_worker(args: tuple[dict[str, Any], PolicyFactory | None]) -> list[dict]:
     job, factory = args
-    return run_job(Job(**job), factory)
+    return run_job(Job(**job), factory, threads=1)  # the workers already use the cores
 
 
 def run_jobs(

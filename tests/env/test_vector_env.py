@@ -281,3 +281,28 @@ def test_reset_options_per_sub_env() -> None:
     np.testing.assert_allclose(obs[:, 1], 0.3)
     with pytest.raises(ValueError, match="2 rows for 3 sub-envs"):
         vec.reset(options={"reference": refs[:2]})
+
+
+def test_thread_count_does_not_change_the_numbers() -> None:
+    """threads=1 runs the engine's fused serial kernel, 2 the prange plant step: same bits."""
+    runs = []
+    for threads in (1, 2):
+        vec = PneumoActuatorVectorEnv(5, max_episode_steps=20, threads=threads, history=2,
+                                      randomization="default")  # fmt: skip
+        obs, _ = vec.reset(seed=3)
+        rng = np.random.default_rng(9)
+        out = [obs]
+        for _ in range(45):
+            obs, rew, _, trunc, info = vec.step(rng.uniform(-1, 1, (5, 1)).astype(np.float32))
+            out += [
+                obs,
+                rew,
+                trunc,
+                info["openings"]["supply"],
+                info["state"]["cylinder_pressure_pa"],
+            ]
+        runs.append(out)
+    for a, b in zip(*runs, strict=True):
+        np.testing.assert_array_equal(a, b)
+    with pytest.raises(ValueError, match="threads=0 is outside the allowed range"):
+        PneumoActuatorVectorEnv(2, threads=0)
