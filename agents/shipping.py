@@ -27,7 +27,7 @@ import yaml
 
 from agents import catalog
 
-GOLDEN_ENV_ID = "PneumoActuatorRandomized-v0"
+GOLDEN_ENV_ID = "PneumoActuatorRandomized-v1"
 """Random reference steps on a randomised plant: every part of the policy is exercised."""
 GOLDEN_SEED = 0
 GOLDEN_STEPS = 400
@@ -166,12 +166,18 @@ def _same_agent(old: Path, new: Path, digests: dict[str, str]) -> bool:
 
 
 def ship_set(
-    runs: list[Path], dest: Path, command: str = "", root: Path | None = None
-) -> list[Path]:
+    runs: list[Path], dest: Path, command: str = "", root: Path | None = None,
+    names: list[str | None] | None = None,
+) -> list[Path]:  # fmt: skip
     """Ship exactly ``runs`` into ``dest``: agents of other names are removed from it.
 
+    ``names[i]`` (or None) names run ``i``'s shipped agent (default: its folder's name).
     Sources are recorded relative to ``root`` (the checkout) when inside it."""
-    names = [Path(r).name if Path(r).suffix != ".zip" else Path(r).parent.name for r in runs]
+    given = names or [None] * len(runs)
+    names = [
+        n or (Path(r).name if Path(r).suffix != ".zip" else Path(r).parent.name)
+        for r, n in zip(runs, given, strict=True)
+    ]
     if len(set(names)) != len(names):
         raise ValueError(f"two runs would ship under one name: {names}")
     dest.mkdir(parents=True, exist_ok=True)

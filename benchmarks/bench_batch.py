@@ -32,12 +32,12 @@ import time
 import numba
 import numpy as np
 from numba import njit
-from pneumo_env.physics.reference_solver import random_duty_sequence
 
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
 from pneumo_env.physics.batch import step_batch_parallel, step_batch_serial
 from pneumo_env.physics.integrator import N_TRACE_COLS, _step_period, new_workspace, step_period
+from pneumo_env.physics.reference_solver import random_duty_sequence
 from pneumo_env.plant import rest_state
 
 

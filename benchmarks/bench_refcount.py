@@ -31,11 +31,11 @@ import time
 
 import numpy as np
 from numba import njit
-from pneumo_env.physics.reference_solver import random_duty_sequence
 
 from pneumo_env.params import PlantParams
 from pneumo_env.physics.borrow import borrowed
 from pneumo_env.physics.integrator import N_TRACE_COLS, _step_period, new_workspace
+from pneumo_env.physics.reference_solver import random_duty_sequence
 from pneumo_env.plant import rest_state
 
 # variant -> (preallocated workspace, borrow caller's arrays, borrow workspace)

@@ -175,10 +175,11 @@ COMPARISON_POLICIES = (
 )
 
 
-DEMO_AGENTS = ("ppo_randomized", "sac_randomized", "ppo_residual_fuzzy_mix_accurate")
-"""The shipped agents the demo compares (``agents/shipped/<name>/``, package data): PPO and
-SAC from scratch and the best residual agent (README "RL agents"). A missing one is an error.
-``python scripts/ship_agents.py`` rebuilds them from ``runs/``."""
+DEMO_AGENTS = ("v1_residual_pid", "v1_residual_fuzzy", "v1_ppo_scratch", "v1_sac_scratch")
+"""The shipped agents the demo compares (``agents/shipped/<name>/``, package data): residual
+PPO on PID and on fuzzy-I, PPO and SAC from scratch, all trained on plant v1 and the suite's
+TRAIN split (docs/agents.md). A missing one is an error. ``python scripts/ship_agents.py``
+rebuilds them from ``runs/``."""
 
 
 def shipped_agents(names: tuple[str, ...] | None = None) -> list[str]:

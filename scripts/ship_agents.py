@@ -2,8 +2,9 @@
 
 Usage::
 
-    python scripts/ship_agents.py                    # the demo's agents from runs/
+    python scripts/ship_agents.py                    # the demo's agents (SOURCES)
     python scripts/ship_agents.py runs/a runs/b      # exactly these (others are removed)
+    python scripts/ship_agents.py runs/a::name_a     # shipped under another name
     python scripts/ship_agents.py --verify           # replay every golden record
 
 Each shipped agent gets its model (and ``vecnormalize.pkl``), its frozen resolved config
@@ -22,6 +23,14 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 DEST = ROOT / "agents" / "shipped"
 """The shipped set of the checkout (package data of ``agents``)."""
+SOURCES = {
+    "v1_residual_pid": "runs/v1_residual_pid__opening_weight=2_s100",
+    "v1_residual_fuzzy": "runs/v1_residual_fuzzy_w2_long",
+    "v1_ppo_scratch": "runs/v1_ppo_scratch",
+    "v1_sac_scratch": "runs/v1_sac_scratch",
+}
+"""The run folder each demo agent ships from (the opening-weight sweep's trials keep their
+names in runs/; chosen on validation seeds, docs/agents.md)."""
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -32,8 +41,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument(
         "runs",
         nargs="*",
-        type=Path,
-        help=f"run folders to ship (default: runs/<name> for {list(DEMO_AGENTS)})",
+        type=str,
+        help=f"run folders to ship, RUN or RUN::NAME (default: {SOURCES})",
     )
     p.add_argument("--dest", type=Path, default=DEST, help="the shipped set's folder")
     p.add_argument("--verify", action="store_true", help="only replay the golden records")
@@ -43,9 +52,11 @@ def main(argv: list[str] | None = None) -> int:
             shipping.verify(name)
             print(f"{name}: golden record reproduced")
         return 0
-    runs = args.runs or [ROOT / "runs" / n for n in DEMO_AGENTS]
+    specs = args.runs or [f"{ROOT / SOURCES.get(n, 'runs/' + n)}::{n}" for n in DEMO_AGENTS]
+    runs = [Path(s.rpartition("::")[0] or s) for s in specs]
+    names = [s.rpartition("::")[2] if "::" in s else None for s in specs]
     command = " ".join(["python scripts/ship_agents.py", *(argv or sys.argv[1:])])
-    for d in shipping.ship_set(runs, args.dest, command, ROOT):
+    for d in shipping.ship_set(runs, args.dest, command, ROOT, names):
         manifest = json.loads((d / catalog.MANIFEST).read_text())
         print(f"shipped {d.name} v{manifest['version']} from {manifest['source']}")
     return 0

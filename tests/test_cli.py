@@ -57,7 +57,7 @@ def test_evaluate_scores_a_shipped_agent_next_to_a_controller(tmp_path, monkeypa
         "thesis",
         "--policies",
         "pid",
-        "agent:sac_randomized",
+        "agent:v1_sac_scratch",
         "--scenarios",
         "driving",
         "steps",
@@ -70,4 +70,4 @@ def test_evaluate_scores_a_shipped_agent_next_to_a_controller(tmp_path, monkeypa
     ]
     assert main(argv) == 0
     table = (out / "table.md").read_text()
-    assert "| pid |" in table and "| SAC (sac_randomized) |" in table
+    assert "| pid |" in table and "| SAC (v1_sac_scratch) |" in table

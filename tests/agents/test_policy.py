@@ -23,7 +23,7 @@ def sac_run(tmp_path: Path) -> Path:
     """A run folder (model.zip + config.yaml) holding the shipped SAC agent."""
     run = tmp_path / "sac_run"
     run.mkdir()
-    src = Path(str(catalog.shipped_root())) / "sac_randomized"
+    src = Path(str(catalog.shipped_root())) / "v1_sac_scratch"
     for f in (catalog.MODEL, catalog.CONFIG):
         shutil.copyfile(src / f, run / f)
     return run

@@ -57,7 +57,7 @@ def test_a_retune_of_the_base_controller_does_not_change_a_shipped_agent(tmp_pat
     """The residual agent's base is built from its frozen config, not today's tuned file."""
     import baselines
 
-    name = "ppo_residual_fuzzy_mix_accurate"
+    name = "v1_residual_fuzzy"
     before = SB3Policy(name)
     frozen = before.describe()["base_config"]
     retuned = tmp_path / "configs"
@@ -82,55 +82,55 @@ def test_an_agent_is_named_or_a_path():
 
 
 def test_a_run_folder_loads_like_the_shipped_copy_of_it():
-    name = "sac_randomized"
+    name = "v1_sac_scratch"
     run = ROOT / "runs" / name
     if not run.is_dir():
         pytest.skip("no runs/ folder")
     a, b = SB3Policy(name), SB3Policy(run)
-    assert a.name == b.name == "SAC (sac_randomized)"
+    assert a.name == b.name == "SAC (v1_sac_scratch)"
     assert a.env_kwargs == b.env_kwargs
     golden = json.loads((ROOT / "agents/shipped" / name / catalog.GOLDEN).read_text())
     shipping.compare_golden(b, golden)
 
 
 def test_a_corrupt_shipped_file_is_refused_naming_it(tmp_path, monkeypatch):
-    shutil.copytree(ROOT / "agents/shipped/sac_randomized", tmp_path / "sac_randomized")
-    model = tmp_path / "sac_randomized" / catalog.MODEL
+    shutil.copytree(ROOT / "agents/shipped/v1_sac_scratch", tmp_path / "v1_sac_scratch")
+    model = tmp_path / "v1_sac_scratch" / catalog.MODEL
     data = bytearray(model.read_bytes())
     data[len(data) // 2] ^= 0xFF
     model.write_bytes(bytes(data))
     monkeypatch.setattr(catalog, "shipped_root", lambda: tmp_path)
-    with pytest.raises(ValueError, match=r"sac_randomized/model\.zip: SHA-256 differs"):
-        SB3Policy("sac_randomized")
+    with pytest.raises(ValueError, match=r"v1_sac_scratch/model\.zip: SHA-256 differs"):
+        SB3Policy("v1_sac_scratch")
     model.unlink()
-    with pytest.raises(FileNotFoundError, match=r"sac_randomized/model\.zip"):
-        SB3Policy("sac_randomized")
+    with pytest.raises(FileNotFoundError, match=r"v1_sac_scratch/model\.zip"):
+        SB3Policy("v1_sac_scratch")
 
 
 def test_ship_is_one_command_and_keeps_the_version_of_an_unchanged_agent(tmp_path):
-    run = ROOT / "runs" / "sac_randomized"
+    run = ROOT / "runs" / "v1_sac_scratch"
     if not run.is_dir():
         pytest.skip("no runs/ folder")
     dest = tmp_path / "shipped"
     (dest / "stale_agent").mkdir(parents=True)
     shipping.ship_set([run], dest, root=ROOT)
-    assert sorted(p.name for p in dest.iterdir()) == ["sac_randomized"]  # exactly the set
+    assert sorted(p.name for p in dest.iterdir()) == ["v1_sac_scratch"]  # exactly the set
     for f in ("model.zip", "config.yaml", "golden.json"):
-        got = (dest / "sac_randomized" / f).read_bytes()
-        assert got == (ROOT / "agents/shipped/sac_randomized" / f).read_bytes(), f
+        got = (dest / "v1_sac_scratch" / f).read_bytes()
+        assert got == (ROOT / "agents/shipped/v1_sac_scratch" / f).read_bytes(), f
     manifests = [
-        json.loads((d / "sac_randomized" / catalog.MANIFEST).read_text())
+        json.loads((d / "v1_sac_scratch" / catalog.MANIFEST).read_text())
         for d in (dest, ROOT / "agents/shipped")
     ]
     for m in manifests:
         m.pop("command")
     assert manifests[0] == manifests[1]
     shipping.ship_set([run], dest, root=ROOT)  # again: nothing changed, same version
-    assert json.loads((dest / "sac_randomized" / catalog.MANIFEST).read_text())["version"] == 1
-    other = tmp_path / "sac_randomized"  # a retrained agent of that name: the version moves
+    assert json.loads((dest / "v1_sac_scratch" / catalog.MANIFEST).read_text())["version"] == 1
+    other = tmp_path / "v1_sac_scratch"  # a retrained agent of that name: the version moves
     shutil.copytree(run, other)
-    shutil.copyfile(ROOT / "runs/ppo_randomized/model.zip", other / "model.zip")
+    shutil.copyfile(ROOT / "runs/v1_ppo_scratch/model.zip", other / "model.zip")
     cfg = yaml.safe_load((other / "config.yaml").read_text())
     (other / "config.yaml").write_text(yaml.safe_dump({**cfg, "algo": "ppo"}))
     shipping.ship(other, dest)
-    assert json.loads((dest / "sac_randomized" / catalog.MANIFEST).read_text())["version"] == 2
+    assert json.loads((dest / "v1_sac_scratch" / catalog.MANIFEST).read_text())["version"] == 2

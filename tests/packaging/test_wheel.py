@@ -82,7 +82,7 @@ def _data_files() -> list[str]:
 
 def test_the_wheel_holds_every_run_time_file_byte_for_byte(built):
     data = _data_files()
-    assert {"baselines/configs/pid.yaml", "agents/shipped/sac_randomized/model.zip"} <= set(data)
+    assert {"baselines/configs/pid.yaml", "agents/shipped/v1_sac_scratch/model.zip"} <= set(data)
     with zipfile.ZipFile(built["wheel"]) as zf:
         names = set(zf.namelist())
         for f in data:
