@@ -21,12 +21,15 @@ Rows:
 
 Times are wall-clock (best of ``--repeats``) per plant-period, and CPU time (all threads)
 per plant-period; the speed-up is against the serial batch on the same workload.
+``--busy K`` runs K CPU-bound processes beside the measurement, as on a shared machine.
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import subprocess
+import sys
 import time
 
 import numba
@@ -173,7 +176,23 @@ def main() -> None:
     )
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument(
+        "--busy",
+        type=int,
+        default=0,
+        help="CPU-bound processes to run beside the measurement (a shared machine)",
+    )
     args = ap.parse_args()
+    hogs = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(args.busy)]
+    try:
+        _bench(args)
+    finally:
+        for hog in hogs:
+            hog.kill()
+            hog.wait()
+
+
+def _bench(args: argparse.Namespace) -> None:
 
     params = PlantParams()
     n = args.plants
@@ -211,7 +230,8 @@ def main() -> None:
     print(
         f"# pneumo-env batch benchmark: {n} plants, {os.cpu_count()} cores, "
         f"NUMBA_NUM_THREADS={numba.config.NUMBA_NUM_THREADS}, "
-        f"threading layer {_layer()}, load average {load:.1f} at start"
+        f"threading layer {_layer()}, load average {load:.1f} at start, "
+        f"{args.busy} busy processes beside"
     )
     print()
     print(
