@@ -45,8 +45,9 @@ from pneumo_env.plant import rest_state
 
 
 @njit(cache=True)
-def _plants_one_by_one(ys, ps, duties, counts, refcounted):
-    """Each plant alone over all periods (duties: periods × plants × 2)."""
+def _plants_one_by_one(ys, ps, duties, counts, refcounted, substeps):
+    """Each plant alone over all periods (duties: periods × plants × 2); the substeps of
+    every plant-period in ``substeps`` (periods × plants)."""
     trace = np.empty((0, N_TRACE_COLS))
     ntrace = np.zeros(1, dtype=np.int64)
     work, modes = new_workspace()
@@ -55,16 +56,17 @@ def _plants_one_by_one(ys, ps, duties, counts, refcounted):
         p = ps[n].copy()
         c = np.zeros(2, dtype=np.int64)
         for k in range(duties.shape[0]):
+            ds, de = duties[k, n, 0], duties[k, n, 1]
             if refcounted:
-                _step_period(y, p, duties[k, n, 0], duties[k, n, 1], c, trace, ntrace, work, modes)
+                substeps[k, n] = _step_period(y, p, ds, de, c, trace, ntrace, work, modes)
             else:
-                step_period(y, p, duties[k, n, 0], duties[k, n, 1], c, trace, ntrace)
+                substeps[k, n] = step_period(y, p, ds, de, c, trace, ntrace)
         ys[n] = y
         counts[n] = c
 
 
 @njit(cache=True)
-def _p_one_by_one(ys, ps, reference, gain, counts, refcounted):
+def _p_one_by_one(ys, ps, reference, gain, counts, refcounted, substeps):
     """Each plant alone under the P-controller (reference: periods × plants)."""
     trace = np.empty((0, N_TRACE_COLS))
     ntrace = np.zeros(1, dtype=np.int64)
@@ -79,9 +81,9 @@ def _p_one_by_one(ys, ps, reference, gain, counts, refcounted):
             u = min(max(u, -1.0), 1.0)
             ds, de = max(u, 0.0), max(-u, 0.0)  # (6.1)-(6.2)
             if refcounted:
-                _step_period(y, p, ds, de, c, trace, ntrace, work, modes)
+                substeps[k, n] = _step_period(y, p, ds, de, c, trace, ntrace, work, modes)
             else:
-                step_period(y, p, ds, de, c, trace, ntrace)
+                substeps[k, n] = step_period(y, p, ds, de, c, trace, ntrace)
         ys[n] = y
         counts[n] = c
 
@@ -141,12 +143,39 @@ def one_by_one_runner(workload, ys0, ps, refcounted, gain=3.0):
         ys = ys0.copy()
         counts = np.zeros((ys.shape[0], 2), dtype=np.int64)
         if workload["kind"] == "random":
-            _plants_one_by_one(ys, ps, workload["duties"], counts, refcounted)
+            substeps = np.zeros(workload["duties"].shape[:2], dtype=np.int64)
+            _plants_one_by_one(ys, ps, workload["duties"], counts, refcounted, substeps)
         else:
-            _p_one_by_one(ys, ps, workload["reference"], gain, counts, refcounted)
-        return ys, counts
+            substeps = np.zeros(workload["reference"].shape, dtype=np.int64)
+            _p_one_by_one(ys, ps, workload["reference"], gain, counts, refcounted, substeps)
+        return ys, counts, substeps
 
     return run
+
+
+BALANCE_THREADS = (2, 4, 8, 16)
+
+
+def static_split_speedup(cost: np.ndarray, n_plants: int) -> dict[int, float]:
+    """Speed-up bound of T threads over one when each call waits for the slowest chunk.
+
+    Args:
+        cost: (periods, plants) cost of every plant-period.
+        n_plants: plants per call.
+
+    Returns:
+        {T: total cost / sum over periods of the costliest chunk's cost}.
+    """
+    out = {}
+    for t in BALANCE_THREADS:
+        if t > n_plants:
+            continue
+        edges = np.linspace(0, n_plants, t + 1).round().astype(int)
+        chunks = np.stack(
+            [cost[:, a:b].sum(axis=1) for a, b in zip(edges[:-1], edges[1:], strict=True)]
+        )
+        out[t] = cost.sum() / chunks.max(axis=0).sum()
+    return out
 
 
 def measure(run, repeats):
@@ -239,6 +268,7 @@ def _bench(args: argparse.Namespace) -> None:
         "| CPU µs/plant-period | speed-up vs serial batch |"
     )
     print("|---|---|---|---|---|---|---|")
+    balance = {}
     for name, wl in workloads.items():
         periods = len(wl["duties"] if wl["kind"] == "random" else wl["reference"])
         rows = [
@@ -255,7 +285,8 @@ def _bench(args: argparse.Namespace) -> None:
         results = [(label, t, *measure(run, args.repeats)) for label, t, run in rows]
         ref_ys = results[3][3][0]
         ref_wall = results[3][2][0]
-        for label, t, (wall, cpu), (ys, _) in results:
+        balance[name] = static_split_speedup(results[0][3][2].astype(float), n)
+        for label, t, (wall, cpu), (ys, *_) in results:
             if not np.array_equal(ys, ref_ys):
                 raise AssertionError(f"{label} ({t} threads) ended in other states")
             per = wall / (periods * n)
@@ -265,6 +296,20 @@ def _bench(args: argparse.Namespace) -> None:
             )
     print()
     print(f"load average {os.getloadavg()[0]:.1f} at the end (a shared machine inflates times)")
+    print()
+    print(
+        f"Bound from load balance alone (cost of a plant-period taken as its substeps, the "
+        f"{n} plants split into equal contiguous chunks per thread as numba's prange does):"
+    )
+    print()
+    print("| workload | " + " | ".join(f"{t} threads" for t in BALANCE_THREADS) + " |")
+    print("|---|" + "---|" * len(BALANCE_THREADS))
+    for name, bound in balance.items():
+        print(
+            f"| {name} | "
+            + " | ".join(f"{bound.get(t, float('nan')):.1f}×" for t in BALANCE_THREADS)
+            + " |"
+        )
 
 
 def _warm(run, workload) -> None:
