@@ -9,8 +9,8 @@ every increment and decrement is an atomic read-modify-write (``lock add`` /
 ``lock xadd`` on x86), which also acts as a full memory barrier. The integrator passes
 ``y``, ``p``, the workspace rows and the mode vector through ``advance_segment`` →
 ``event_step`` → ``rk4`` → ``rhs`` (and ``guards``, ``project``, ...) several times per
-substep, so a PWM period of ~60 substeps did thousands of such barriers; they cost
-about half of the plant's time (benchmarks/bench_batch.py, docs/batch_speed.md).
+substep, so a PWM period of ~60 substeps did ~7,000 such barriers; they cost more than
+half of the plant's time (benchmarks/bench_refcount.py, docs/batch_speed.md).
 
 A *borrowed* view is the same array (same data pointer, shape and strides) with a NULL
 MemInfo and a NULL parent. NRT skips reference counting for a NULL MemInfo (it is what
