@@ -173,7 +173,7 @@ def step_batch_masked(
     if status is None:
         status = np.empty(ys.shape[0], dtype=np.int64)
     _check_batch(ys, ps, duties, counts, active, status)
-    threads = min(threads, ys.shape[0])  # a thread without a plant would only wait
+    threads = max(1, min(threads, ys.shape[0]))  # a thread without a plant would only wait
     pid = os.getpid()
     if threads == 1 or (_threaded_pid is not None and _threaded_pid != pid):
         return step_batch_serial(ys, ps, duties, counts, active, status)

@@ -306,3 +306,19 @@ def test_forked_child_of_a_threaded_parent_still_steps() -> None:
             os._exit(code)
     _, wait_status = os.waitpid(pid, 0)
     assert os.waitstatus_to_exitcode(wait_status) == 0
+
+
+@pytest.mark.parametrize("threads", [1, MAX_THREADS])
+def test_no_active_plant_and_no_plant_step_nothing(threads) -> None:
+    ys, ps = _plants(3)
+    before = ys.copy()
+    counts = np.full((3, 2), 4, np.int64)
+    status = np.full(3, 4, np.int64)
+    inactive = np.zeros(3, np.bool_)
+    duties = np.full((3, 2), 0.7)
+    assert step_batch_masked(ys, ps, duties, counts, inactive, status, threads=threads) == 0
+    np.testing.assert_array_equal(ys, before)
+    np.testing.assert_array_equal(counts, 0)
+    np.testing.assert_array_equal(status, 0)
+    empty = np.zeros((0, 2))
+    assert step_batch(ys[:0], ps[:0], empty, counts[:0], threads=threads) == 0
