@@ -18,6 +18,9 @@ from pneumo_env.physics import layout as L
 from pneumo_env.reward import REWARD_TERMS
 
 AUTORESET_MODES = (AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP)
+_DUTY = L.N_STATE  # rows of the info block: the state, the two duties, the three terms
+_TERMS = L.N_STATE + 2
+_N_ROWS = L.N_STATE + 5
 
 
 class PneumoActuatorVectorEnv(VectorEnv):
@@ -122,10 +125,14 @@ class PneumoActuatorVectorEnv(VectorEnv):
         self.observation_layout = e.layout
         self.base_params = self.options.params
         self._prev_done = np.zeros(n, dtype=np.bool_)
+        self._any_done = False
+        self._started = False  # reset() has run
+        self._next_step = mode == AutoresetMode.NEXT_STEP
         self._all = np.ones(n, dtype=np.bool_)
         self._mask = np.ones(n, dtype=np.bool_)
         self._mask.flags.writeable = False
         self._episode_arrays: dict[str, np.ndarray] = {}
+        self._masks: dict[str, dict[str, np.ndarray]] = {}
         self._render_logs: list[list[tuple[float, ...]]] = [[] for _ in range(n)]
 
     @property
@@ -157,6 +164,8 @@ class PneumoActuatorVectorEnv(VectorEnv):
             e.reset_episode(i, rng, per_env[i])
             self._render_logs[i] = []
         self._prev_done[:] = False
+        self._any_done = False
+        self._started = True
         self._refresh_episode_arrays()
         self._log(self._all)
         return e.obs, self._info()
@@ -195,25 +204,29 @@ class PneumoActuatorVectorEnv(VectorEnv):
         self, actions: Any
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
         e = self._engine
-        if not e.reset_done.all():
+        if not self._started:
             raise gym.error.ResetNeeded("call reset() before step()")
         acts = as_action(actions, self.single_action_space.shape, self.num_envs)
-        next_step = self.autoreset_mode == AutoresetMode.NEXT_STEP
-        active = ~self._prev_done if next_step else self._all
+        next_step = self._next_step
+        resetting = next_step and self._any_done  # NEXT_STEP: last step ended an episode
+        active = ~self._prev_done if resetting else self._all
         obs = e.step(acts, active)
         rewards = e.rewards.copy()
         terminated = np.zeros(self.num_envs, dtype=np.bool_)
-        truncated = active & (e.k >= self.max_episode_steps)
-        self._log(active)
+        truncated = e.k >= self.max_episode_steps
+        if resetting:
+            truncated &= active
+        if self.render_mode is not None:
+            self._log(active)
         if next_step:
-            done = ~active
-            for i in np.flatnonzero(done):
-                e.reset_episode(i, e.rngs[i])
-                self._render_logs[i] = []
-                self._log_one(i)
-            if done.any():
+            if resetting:
+                for i in np.flatnonzero(self._prev_done):
+                    e.reset_episode(i, e.rngs[i])
+                    self._render_logs[i] = []
+                    self._log_one(i)
                 self._refresh_episode_arrays()
-            self._prev_done = truncated | terminated
+            self._prev_done = truncated  # | terminated: the actuator never terminates
+            self._any_done = bool(truncated.any())
             return obs, rewards, terminated, truncated, self._info()
         ended = truncated | terminated
         if not ended.any():
@@ -235,7 +248,8 @@ class PneumoActuatorVectorEnv(VectorEnv):
 
     # -------------------------------------------------------------------- info
     def _refresh_episode_arrays(self) -> None:
-        """New read-only arrays of the episode parameters (after any reset)."""
+        """New read-only arrays of the episode parameters (after any reset), and the nested
+        ``_key`` masks of every info entry (built once: the keys never change)."""
         rows = self._engine.episode_params
         arrays = {}
         for key, value in rows[0].items():
@@ -243,24 +257,40 @@ class PneumoActuatorVectorEnv(VectorEnv):
             arr.flags.writeable = False
             arrays[key] = arr
         self._episode_arrays = arrays
+        if not self._masks:
+            keys = {
+                "state": L.STATE_NAMES,
+                "openings": ("supply", "exhaust"),
+                "reward_terms": REWARD_TERMS,
+                "duties": ("supply", "exhaust"),
+                "episode_params": tuple(arrays),
+            }
+            self._masks = {k: {f"_{n}": self._mask for n in v} for k, v in keys.items()}
 
     def _info(self) -> dict[str, Any]:
-        """Info in Gymnasium's vector convention (arrays and ``_key`` masks)."""
-        e, mask = self._engine, self._mask
-        block = np.empty((L.N_STATE + 7, self.num_envs))
+        """Info in Gymnasium's vector convention (arrays and ``_key`` masks), fresh arrays
+        every step (the state, duty and term rows are views of one new block)."""
+        e = self._engine
+        block = np.empty((_N_ROWS, self.num_envs))
         block[: L.N_STATE] = e.ys.T
-        block[L.N_STATE : L.N_STATE + 2] = e.duties.T
-        block[L.N_STATE + 2 : L.N_STATE + 5] = e.terms.T
+        block[_DUTY : _DUTY + 2] = e.duties.T
+        block[_TERMS : _TERMS + 3] = e.terms.T
+        rows = list(block)
         counts = e.counts.T.copy()
-        state = dict(zip(L.STATE_NAMES, block[: L.N_STATE], strict=True))
+        masks = self._masks
+        state = dict(zip(L.STATE_NAMES, rows, strict=False))
+        state.update(masks["state"])
+        terms = dict(zip(REWARD_TERMS, rows[_TERMS : _TERMS + 3], strict=True))
+        terms.update(masks["reward_terms"])
+        episode = dict(self._episode_arrays)
+        episode.update(masks["episode_params"])
+        mask = self._mask
         return {
-            "state": _masked(state, mask),
-            "openings": _masked({"supply": counts[0], "exhaust": counts[1]}, mask),
-            "reward_terms": _masked(
-                dict(zip(REWARD_TERMS, block[L.N_STATE + 2 : L.N_STATE + 5], strict=True)), mask
-            ),
-            "duties": _masked({"supply": block[L.N_STATE], "exhaust": block[L.N_STATE + 1]}, mask),
-            "episode_params": _masked(dict(self._episode_arrays), mask),
+            "state": state,
+            "openings": {"supply": counts[0], "exhaust": counts[1], **masks["openings"]},
+            "reward_terms": terms,
+            "duties": {"supply": rows[_DUTY], "exhaust": rows[_DUTY + 1], **masks["duties"]},
+            "episode_params": episode,
             "time_s": e.k * e.period_s,
             "_state": mask,
             "_openings": mask,
@@ -296,12 +326,6 @@ class PneumoActuatorVectorEnv(VectorEnv):
             return None
         n = len(rendering.LOG_COLUMNS)
         return tuple(rendering.draw_rgb(np.array(log).reshape(-1, n)) for log in self._render_logs)
-
-
-def _masked(values: dict[str, np.ndarray], mask: np.ndarray) -> dict[str, np.ndarray]:
-    """A nested info dict with the ``_key`` mask beside each key."""
-    values.update({f"_{key}": mask for key in list(values)})
-    return values
 
 
 def _select(info: dict[str, Any], rows: np.ndarray) -> dict[str, Any]:
