@@ -35,12 +35,16 @@ class NativeVecEnv(VecEnv):
     Args:
         env_id: a registered pneumo-env ID (its time limit becomes the truncation length).
         num_envs: number of sub-envs.
-        env_kwargs: keyword arguments of the env (as for ``gymnasium.make``).
+        env_kwargs: keyword arguments of the env (as for ``gymnasium.make``); ``threads``
+            (the plant step's threads) defaults to 1 here: the learner shares the process,
+            and on this 2-core machine one thread gave PPO 1.30x DummyVecEnv's rollout speed
+            where two gave 0.77x (``benchmarks/bench_training.py``).
     """
 
     def __init__(self, env_id: str, num_envs: int, env_kwargs: dict[str, Any] | None = None):
+        kwargs = {"threads": 1, **(env_kwargs or {})}
         self.venv = gym.make_vec(
-            env_id, num_envs=num_envs, autoreset_mode=AutoresetMode.SAME_STEP, **(env_kwargs or {})
+            env_id, num_envs=num_envs, autoreset_mode=AutoresetMode.SAME_STEP, **kwargs
         ).unwrapped
         self.render_mode = None
         super().__init__(
