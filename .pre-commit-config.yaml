@@ -12,4 +12,4 @@ repos:
       - id: end-of-file-fixer
       - id: trailing-whitespace
       - id: check-added-large-files
-        args: ["--maxkb=2000"]
+        args: ["--maxkb=4000"]
