@@ -133,9 +133,9 @@ def test_corrupt_cache_entries_are_recompiled_with_one_warning(tmp_path):
     site = _copy_package(tmp_path, with_cache=True)
     first = _run(tmp_path, _env(site))  # fills (or reuses) the copy's cache
     assert first.returncode == 0, first.stderr[-3000:]
-    cache = site / "pneumo_env" / "physics" / "__pycache__"
-    index = sorted(cache.glob("integrator.step_period-*.nbi"))
-    data = sorted(cache.glob("rhs.*.nbc"))
+    package = site / "pneumo_env"  # every entry: the env loads its fused engine kernel's
+    index = sorted(package.rglob("__pycache__/*.nbi"))
+    data = sorted(package.rglob("__pycache__/*.nbc"))
     assert index and data
     for f in index + data:
         f.write_bytes(b"\x80\x04garbage: not a pickle")
