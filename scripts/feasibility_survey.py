@@ -24,37 +24,17 @@ import dataclasses
 import numpy as np
 
 from pneumo_env.feasibility import REQUIRED_POSITION_RANGE, assess
-from pneumo_env.params import PlantParams
+from pneumo_env.params import PlantParams, plant_params
 from pneumo_env.plant import Plant
 from pneumo_env.randomization import TRAINING, make_randomization
 
-VALVE_FIELDS = {
-    "current": {
-        "turns": 4400.0,
-        "orifice_diameter_m": 2.0e-3,
-        "spring_preload_n": 4.6,
-        "stroke_m": 0.5e-3,
-    },
-    "v1": {
-        "turns": 4050.0,
-        "orifice_diameter_m": 2.19e-3,
-        "spring_preload_n": 4.90,
-        "stroke_m": 0.475e-3,
-    },
-}
-EXHAUST_CD = {"current": 0.8, "v1": 0.64}
-CYLINDER_SPRING = {"current": 27e3, "v1": 31.2e3}
+SETS = ("v0", "v1")
+"""The nominal plant versions the survey runs on (:func:`pneumo_env.params.plant_params`)."""
 
 
 def parameter_set(name: str) -> PlantParams:
-    """The ``current`` or ``v1`` base set, built explicitly on top of ``PlantParams()``."""
-    b = PlantParams()
-    supply = dataclasses.replace(b.supply, **VALVE_FIELDS[name])
-    exhaust = dataclasses.replace(
-        b.exhaust, discharge_coefficient=EXHAUST_CD[name], **VALVE_FIELDS[name]
-    )
-    cylinder = dataclasses.replace(b.cylinder, spring_rate_n_per_m=CYLINDER_SPRING[name])
-    return b.replace(supply=supply, exhaust=exhaust, cylinder=cylinder)
+    """The nominal parameter set of plant version ``name``."""
+    return plant_params(name)
 
 
 def _reset_one(draw: PlantParams, base: PlantParams, what: str) -> PlantParams:
@@ -208,9 +188,7 @@ def survey(base: PlantParams, config, draws: int) -> None:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--draws", type=int, default=10_000)
-    parser.add_argument(
-        "--sets", nargs="+", default=["current", "v1"], choices=sorted(VALVE_FIELDS)
-    )
+    parser.add_argument("--sets", nargs="+", default=list(SETS), choices=SETS)
     parser.add_argument("--config", default=None, help="randomisation name or YAML (TRAINING)")
     args = parser.parse_args()
     config = TRAINING if args.config is None else make_randomization(args.config)

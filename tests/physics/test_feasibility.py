@@ -80,7 +80,7 @@ def test_issue_example_numbers(plant_set_named) -> None:
     x_lo = (ΔP_open·A_cyl − F_cylpld + F_s)/k_cyl = 6.85 mm = 0.228 of the stroke may be
     trapped (the issue's "10-30 %").
     """
-    f = assess(hot_valve(plant_set_named("current"), "exhaust"))
+    f = assess(hot_valve(plant_set_named("v0"), "exhaust"))
     assert not f.feasible
     assert f.exhaust_opening_pressure_difference_pa == pytest.approx(1.727e5, rel=5e-3)
     assert f.pressure_low_pa == pytest.approx(2.740e5, rel=5e-3)
