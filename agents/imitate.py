@@ -1,0 +1,389 @@
+"""Behaviour cloning and DAgger from the lookahead oracle. Read top to bottom.
+
+Usage::
+
+    python -m agents.imitate --config configs/agents/v1_dagger.yaml
+    python -m agents.imitate --config configs/agents/v1_dagger.yaml --set iterations=1  # BC
+
+The expert is :class:`baselines.oracle.OracleController`: it plans on the true plant state
+and parameters (privileged), the student sees only the env's observation (what an ECU has).
+DAgger (Ross, Gordon & Bagnell 2011) in its usual form:
+
+* iteration 0 rolls out the oracle itself (``beta = 1``) and records (observation, oracle
+  action) pairs: that alone, trained once, is behaviour cloning;
+* iteration i > 0 rolls out a mixture: each env and step executes the oracle's action with
+  probability ``beta_i = beta_decay**i`` and the student's otherwise, and *always* records
+  the oracle's action at the state reached, so the data covers the states the student's own
+  mistakes lead to;
+* after each iteration the student is trained by regression on everything collected so far
+  (the aggregate), continuing from its previous weights.
+
+The student is the actor of an SB3 PPO ``MlpPolicy`` (its Gaussian mean regressed onto the
+oracle's duty, its log-std left at ``log_std_init``), saved as an ordinary PPO ``model.zip``
+with a ``config.yaml`` the loader, the exporter, the suite and ``agents.train --set
+init_from=...`` (RL fine-tuning) all read like any other run's.
+
+Data: the training envs are the suite's TRAIN split only (a family mixture of TRAIN member
+seeds, env seeds ``seed``, ``seed+1``, ...; keep them clear of the TEST seeds 1000-1999 and of
+the validation seeds); the oracle's own cost weight is ``oracle.opening_weight``.
+
+Outputs under ``runs/<name>/``: ``model.zip``, ``config.yaml`` (resolved, with the package
+versions), ``imitation.csv`` (per iteration: samples, training loss, and the student's mean
+|e| and openings on its own rollout share) and ``dataset_stats.json``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from agents.train import _plant_version, save_model
+from pneumo_env.cliutil import ArgumentParser, cli_main
+from pneumo_env.errors import UserError
+from pneumo_env.files import ensure_writable_dir, write_text
+from pneumo_env.loading import from_mapping, read_mapping
+from pneumo_env.provenance import git_revision, package_version
+from pneumo_env.validation import check_bool, check_int, check_range, check_str
+
+
+@dataclass
+class ImitationConfig:
+    """One imitation run."""
+
+    name: str = "v1_dagger"
+    """Run name: outputs go to ``<out_dir>/<name>/``."""
+    env_id: str = "PneumoActuatorRandomized-v1"
+    """Registered env ID the data is collected on."""
+    env_kwargs: dict[str, Any] = field(default_factory=dict)
+    """Keyword arguments of the env (observation options, reference, episode length, reward)."""
+    n_envs: int = 16
+    """Envs stepped together (one native vector env)."""
+    seed: int = 40_000
+    """Seed of torch, the mixture coin and the envs (sub-env i first reset with seed + i)."""
+    oracle: dict[str, Any] = field(default_factory=dict)
+    """Fields of :class:`baselines.oracle.OracleConfig` (the expert)."""
+    iterations: int = 5
+    """DAgger iterations (1: behaviour cloning only)."""
+    steps_per_iteration: int = 3000
+    """Env steps per env per iteration (samples per iteration: this × n_envs)."""
+    beta_decay: float = 0.5
+    """beta_i = beta_decay**i: probability that a step executes the oracle's action."""
+    epochs: int = 10
+    """Passes over the aggregate dataset after each iteration."""
+    batch_size: int = 512
+    learning_rate: float = 1e-3
+    """Adam step size of the regression."""
+    value_warmup_steps: int = 0
+    """After the last iteration: env steps per env of the student alone whose discounted
+    returns (``gamma``) the PPO critic is regressed onto, so that RL fine-tuning
+    (``init_from``) does not start from a random critic's advantages; 0: no warm-up."""
+    gamma: float = 0.98
+    """Discount of the warm-up returns (use the fine-tuning run's ``gamma``)."""
+    policy_kwargs: dict[str, Any] = field(default_factory=dict)
+    """``policy_kwargs`` of the SB3 PPO policy (``net_arch``, ``log_std_init``, ...)."""
+    out_dir: str = "runs"
+    """Parent folder of the run folder."""
+    progress: bool = True
+    """Print one line per iteration."""
+
+    def __post_init__(self) -> None:
+        o = "ImitationConfig"
+        for name in ("n_envs", "iterations", "steps_per_iteration", "epochs", "batch_size"):
+            check_int(o, name, getattr(self, name), 1)
+        check_int(o, "seed", self.seed, 0)
+        check_int(o, "value_warmup_steps", self.value_warmup_steps, 0)
+        check_range(o, "gamma", self.gamma, 0.0, 1.0, hi_open=True)
+        check_range(o, "beta_decay", self.beta_decay, 0.0, 1.0)
+        check_range(o, "learning_rate", self.learning_rate, 0.0, 1.0, lo_open=True)
+        check_bool(o, "progress", self.progress)
+        for name in ("name", "env_id", "out_dir"):
+            check_str(o, name, getattr(self, name))
+
+    @classmethod
+    def from_yaml(cls, path: str | Path, overrides: list[str] | None = None) -> ImitationConfig:
+        """Load a YAML config; ``overrides`` are ``key=value`` strings (values parsed as YAML).
+
+        Raises:
+            UserError: a missing or malformed file, a bad override, an unknown or invalid field.
+        """
+        data = read_mapping(path, "ImitationConfig")
+        for item in overrides or []:
+            key, sep, value = item.partition("=")
+            if not sep or not key.strip():
+                raise UserError(f"--set expects key=value, got {item!r}")
+            try:
+                data[key.strip()] = yaml.safe_load(value)
+            except yaml.YAMLError:
+                raise UserError(f"--set {item!r}: the value is not valid YAML") from None
+        return from_mapping(cls, data)
+
+
+def make_oracle(cfg: ImitationConfig) -> Any:
+    from baselines import make_policy
+
+    return make_policy("oracle", dict(cfg.oracle))
+
+
+def make_student(cfg: ImitationConfig) -> Any:
+    """An untrained PPO model on one env of the run (its policy is the student)."""
+    import gymnasium as gym
+    from stable_baselines3 import PPO
+
+    env = gym.make(cfg.env_id, **cfg.env_kwargs)
+    return PPO("MlpPolicy", env, seed=cfg.seed, device="cpu", policy_kwargs=cfg.policy_kwargs)
+
+
+def student_actions(policy: Any, obs: np.ndarray) -> np.ndarray:
+    """The deterministic action (the Gaussian mean clipped to [-1, 1]) of each row."""
+    import torch
+
+    with torch.no_grad():
+        mean = policy.get_distribution(torch.as_tensor(obs, dtype=torch.float32)).distribution.mean
+    return np.clip(mean.numpy().astype(np.float64), -1.0, 1.0)
+
+
+def collect(cfg, venv, oracle, policy, obs, info, beta, rng, steps):
+    """``steps`` steps of the beta-mixture; returns the observations, oracle actions, the new
+    ``obs``/``info`` and the student-controlled share's |e| and openings."""
+    n = cfg.n_envs
+    xs = np.empty((steps, n, obs.shape[1]), dtype=np.float32)
+    ys = np.empty((steps, n), dtype=np.float32)
+    starts = np.zeros(n, dtype=np.bool_)
+    student_err, student_open, student_steps = 0.0, 0.0, 0
+    stroke = np.array([p.cylinder.stroke_m for p in venv.params])
+    ref_col = oracle.layout.reference
+    for k in range(steps):
+        reference = obs[:, ref_col].astype(np.float64)  # the reference of this step
+        expert, _ = oracle.predict(obs, None, starts, True)
+        xs[k], ys[k] = obs, expert[:, 0]
+        act = expert.copy()
+        own = rng.random(n) >= beta  # the rows the student drives this step
+        if own.any():
+            act[own, 0] = student_actions(policy, obs[own])[:, 0]
+        obs, _, terminated, truncated, info = venv.step(act.astype(np.float32))
+        starts = terminated | truncated
+        oracle.observe(venv, info)
+        if own.any():
+            x = info["state"]["piston_position_m"] / stroke
+            e = np.abs(reference - x)
+            student_err += float(e[own].sum())
+            o = info["openings"]
+            student_open += float((o["supply"] + o["exhaust"])[own].sum())
+            student_steps += int(own.sum())
+    return (
+        xs.reshape(-1, obs.shape[1]),
+        ys.reshape(-1),
+        obs,
+        info,
+        (student_err, student_open, student_steps),
+    )
+
+
+def fit(policy, xs, ys, cfg, rng) -> float:
+    """``cfg.epochs`` passes of minibatch MSE regression of the actor's mean onto ``ys``;
+    returns the last epoch's mean loss."""
+    import torch
+
+    opt = torch.optim.Adam(
+        list(policy.mlp_extractor.policy_net.parameters()) + list(policy.action_net.parameters()),
+        lr=cfg.learning_rate,
+    )
+    x_all = torch.as_tensor(xs)
+    y_all = torch.as_tensor(ys)[:, None]
+    n = len(ys)
+    loss_sum = 0.0
+    for _ in range(cfg.epochs):
+        order = torch.as_tensor(rng.permutation(n))
+        loss_sum, batches = 0.0, 0
+        for i in range(0, n, cfg.batch_size):
+            idx = order[i : i + cfg.batch_size]
+            mean = policy.get_distribution(x_all[idx]).distribution.mean
+            loss = torch.nn.functional.mse_loss(mean, y_all[idx])
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            loss_sum, batches = loss_sum + loss.item(), batches + 1
+        loss_sum /= batches
+    return loss_sum
+
+
+def warm_up_critic(cfg, venv, policy, obs, rng) -> float:
+    """Regress the critic onto the discounted returns of the student's own rollout.
+
+    Returns are summed backwards over ``value_warmup_steps`` steps; the last
+    ``5 / (1 - gamma)`` steps (whose return is cut off by the end of the segment) and the
+    episode boundaries (an episode's return stops at its end) are handled by discarding that
+    tail and restarting the sum at every done. Returns the last epoch's mean loss and the
+    returns' variance (the loss of the best constant critic).
+    """
+    import torch
+
+    steps, n = cfg.value_warmup_steps, cfg.n_envs
+    xs = np.empty((steps, n, obs.shape[1]), dtype=np.float32)
+    rewards = np.empty((steps, n))
+    dones = np.empty((steps, n), dtype=np.bool_)
+    for k in range(steps):
+        xs[k] = obs
+        obs, rewards[k], terminated, truncated, _ = venv.step(
+            student_actions(policy, obs).astype(np.float32)
+        )
+        dones[k] = terminated | truncated
+    returns = np.zeros((steps, n))
+    running = np.zeros(n)
+    for k in range(steps - 1, -1, -1):
+        running = rewards[k] + cfg.gamma * running * ~dones[k]
+        returns[k] = running
+    keep = max(1, steps - int(5 / (1 - cfg.gamma)))
+    x = torch.as_tensor(xs[:keep].reshape(-1, obs.shape[1]))
+    y = torch.as_tensor(returns[:keep].reshape(-1, 1), dtype=torch.float32)
+    params = list(policy.mlp_extractor.value_net.parameters()) + list(policy.value_net.parameters())
+    opt = torch.optim.Adam(params, lr=cfg.learning_rate)
+    loss_sum = 0.0
+    for _ in range(cfg.epochs):
+        order = torch.as_tensor(rng.permutation(len(y)))
+        loss_sum, batches = 0.0, 0
+        for i in range(0, len(y), cfg.batch_size):
+            idx = order[i : i + cfg.batch_size]
+            loss = torch.nn.functional.mse_loss(policy.predict_values(x[idx]), y[idx])
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            loss_sum, batches = loss_sum + loss.item(), batches + 1
+        loss_sum /= batches
+    return loss_sum, float(y.var(unbiased=False))
+
+
+def run_config(cfg: ImitationConfig, rows: list[dict[str, Any]]) -> dict[str, Any]:
+    """``config.yaml`` of the run: the fields the agent loader reads of a training config
+    (``algo``, the env and its options), the imitation config and the provenance."""
+    import stable_baselines3
+    import torch
+
+    return {
+        "name": cfg.name,
+        "algo": "ppo",
+        "env_id": cfg.env_id,
+        "env_kwargs": cfg.env_kwargs,
+        "eval_env_id": cfg.env_id,
+        "eval_env_kwargs": cfg.env_kwargs,
+        "normalize_obs": False,
+        "residual": None,
+        "seed": cfg.seed,
+        "policy_kwargs": cfg.policy_kwargs,
+        "imitation": dataclasses.asdict(cfg),
+        "_provenance": {
+            "plant_version": _plant_version(cfg),
+            "package_version": package_version(),
+            "git_revision": git_revision(),
+            "train_wall_s": round(sum(r["collect_s"] + r["fit_s"] for r in rows), 1),
+            "samples": rows[-1]["samples"],
+            "stable_baselines3": str(stable_baselines3.__version__),
+            "torch": str(torch.__version__),
+            "numpy": str(np.__version__),
+        },
+    }
+
+
+def imitate(cfg: ImitationConfig) -> Path:
+    """Run DAgger (BC if ``iterations`` is 1); returns the run folder."""
+    import gymnasium as gym
+    import torch
+    from gymnasium.vector import AutoresetMode
+
+    import pneumo_env  # noqa: F401  (registers the IDs)
+
+    run_dir = ensure_writable_dir(Path(cfg.out_dir) / cfg.name, "run folder")
+    torch.manual_seed(cfg.seed)
+    torch.set_num_threads(1)
+    rng = np.random.default_rng(cfg.seed)
+    model = make_student(cfg)
+    policy = model.policy
+    oracle = make_oracle(cfg)
+    venv = gym.make_vec(
+        cfg.env_id, num_envs=cfg.n_envs, autoreset_mode=AutoresetMode.SAME_STEP,
+        threads=1, **cfg.env_kwargs,
+    ).unwrapped  # fmt: skip
+    obs, info = venv.reset(seed=[cfg.seed + i for i in range(cfg.n_envs)])
+    oracle.bind(venv)
+    oracle.reset()
+    oracle.observe(venv, info)
+
+    xs_all: list[np.ndarray] = []
+    ys_all: list[np.ndarray] = []
+    rows = []
+    for it in range(cfg.iterations):
+        start = time.perf_counter()
+        beta = cfg.beta_decay**it
+        xs, ys, obs, info, (err, opens, own) = collect(
+            cfg, venv, oracle, policy, obs, info, beta, rng, cfg.steps_per_iteration
+        )
+        xs_all.append(xs)
+        ys_all.append(ys)
+        collect_s = time.perf_counter() - start
+        loss = fit(policy, np.concatenate(xs_all), np.concatenate(ys_all), cfg, rng)
+        row = {
+            "iteration": it,
+            "beta": beta,
+            "samples": int(sum(len(y) for y in ys_all)),
+            "loss": loss,
+            "student_steps": own,
+            "student_mean_abs_error_pct": 100 * err / own if own else float("nan"),
+            "student_openings_per_min": opens / own * 3000 if own else float("nan"),
+            "collect_s": round(collect_s, 1),
+            "fit_s": round(time.perf_counter() - start - collect_s, 1),
+        }
+        rows.append(row)
+        if cfg.progress:
+            print(" ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"
+                           for k, v in row.items()), flush=True)  # fmt: skip
+    value_loss = return_variance = None
+    if cfg.value_warmup_steps:
+        value_loss, return_variance = warm_up_critic(cfg, venv, policy, obs, rng)
+        if cfg.progress:
+            print(f"critic warm-up: loss={value_loss:.4g} (returns' variance "
+                  f"{return_variance:.4g})", flush=True)  # fmt: skip
+    venv.close()
+
+    ys = np.concatenate(ys_all)
+    save_model(model, run_dir / "model.zip")
+    write_text(run_dir / "config.yaml", yaml.safe_dump(run_config(cfg, rows), sort_keys=False))
+    header = list(rows[0])
+    write_text(
+        run_dir / "imitation.csv",
+        "\n".join([",".join(header)] + [",".join(str(r[h]) for h in header) for r in rows]) + "\n",
+    )
+    stats = {
+        "samples": int(len(ys)),
+        "oracle_action_zero_share": float(np.mean(ys == 0.0)),
+        "oracle_action_abs_mean": float(np.mean(np.abs(ys))),
+        "oracle_action_square_mean": float(np.mean(ys.astype(np.float64) ** 2)),
+        "oracle_action_variance": float(np.var(ys.astype(np.float64))),
+        "critic_warmup_loss": value_loss,
+        "critic_warmup_return_variance": return_variance,
+    }
+    write_text(run_dir / "dataset_stats.json", json.dumps(stats, indent=2) + "\n")
+    return run_dir
+
+
+@cli_main("python -m agents.imitate")
+def main(argv: list[str] | None = None) -> int:
+    """Entry point: a user error is one stderr line and exit code 2."""
+    parser = ArgumentParser(prog="python -m agents.imitate", description=__doc__.splitlines()[0])
+    parser.add_argument("--config", required=True, type=Path, help="YAML file of ImitationConfig")
+    parser.add_argument("--set", nargs="*", default=[], metavar="KEY=VALUE",
+                        help="override top-level config fields (YAML values)")  # fmt: skip
+    args = parser.parse_args(argv)
+    cfg = ImitationConfig.from_yaml(args.config, args.set)
+    print(f"run written to {imitate(cfg)}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

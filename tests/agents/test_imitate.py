@@ -1,0 +1,104 @@
+"""Behaviour cloning / DAgger from the oracle (agents/imitate.py)."""
+
+import numpy as np
+import pytest
+import yaml
+
+from agents.imitate import ImitationConfig, imitate
+
+
+def _config(tmp_path, name: str, **fields) -> ImitationConfig:
+    base = {
+        "name": name,
+        "env_kwargs": {"episode_steps": 60, "max_episode_steps": 60, "history": 2},
+        "n_envs": 4,
+        "seed": 40_000,
+        "oracle": {"horizon": 4},
+        "iterations": 2,
+        "steps_per_iteration": 80,
+        "epochs": 20,
+        "batch_size": 64,
+        "policy_kwargs": {"net_arch": [32, 32]},
+        "out_dir": str(tmp_path),
+        "progress": False,
+    }
+    return ImitationConfig(**{**base, **fields})
+
+
+def _rollout(folder, steps=40):
+    import gymnasium as gym
+
+    from agents.policy import load_agent
+
+    policy = load_agent(str(folder))
+    env = gym.make("PneumoActuatorRandomized-v1", episode_steps=60, max_episode_steps=60,
+                   **policy.env_kwargs)  # fmt: skip
+    obs, _ = env.reset(seed=3)
+    acts = []
+    for _ in range(steps):
+        a, _ = policy.predict(obs, None, None, True)
+        obs, *_ = env.step(a)
+        acts.append(np.asarray(a).copy())
+    return np.array(acts)
+
+
+@pytest.mark.slow
+def test_dagger_saves_loads_reproduces_and_learns_the_oracle(tmp_path):
+    """A short DAgger run saves an agent the standard loader reads; loading twice and a second
+    run with the same seed give the same actions; the regression explains most of the oracle
+    actions' variance on its own data (loss < 0.5 × variance; an untrained actor's mean is
+    ~0, so its loss is the mean square of the labels); the second iteration lets the student
+    drive (beta = 0.5) and still records the oracle's labels."""
+    run = imitate(_config(tmp_path, "a"))
+    twin = imitate(_config(tmp_path, "b"))
+    a, b, c = _rollout(run), _rollout(run), _rollout(twin)
+    np.testing.assert_array_equal(a, b)
+    np.testing.assert_array_equal(a, c)
+    rows = (run / "imitation.csv").read_text().splitlines()
+    head = rows[0].split(",")
+    last = dict(zip(head, rows[-1].split(","), strict=True))
+    first = dict(zip(head, rows[1].split(","), strict=True))
+    assert int(first["student_steps"]) == 0  # iteration 0 is the oracle alone
+    assert 0 < int(last["student_steps"]) < 4 * 80  # beta = 0.5: a share of the steps
+    assert int(last["samples"]) == 2 * 4 * 80
+    stats = yaml.safe_load((run / "dataset_stats.json").read_text())
+    labels_ms = stats["oracle_action_square_mean"]
+    assert labels_ms > 0
+    assert float(last["loss"]) < 0.5 * stats["oracle_action_variance"]
+    cfg = yaml.safe_load((run / "config.yaml").read_text())
+    assert cfg["algo"] == "ppo" and cfg["imitation"]["iterations"] == 2
+    assert cfg["_provenance"]["plant_version"] == "v1"
+
+
+@pytest.mark.slow
+def test_dagger_output_fine_tunes_with_ppo(tmp_path):
+    """The imitation model is an ordinary PPO zip: agents.train continues it (init_from). The
+    critic warm-up fits the student's discounted returns better than the best constant: its
+    loss is below 0.9 × the returns' variance (an unfitted critic, which predicts ~0, has the
+    variance plus the squared mean return; this tiny run measured 0.75 ×)."""
+    from agents.train import TrainConfig, train
+
+    run = imitate(_config(tmp_path, "bc", iterations=1, value_warmup_steps=800))
+    stats = yaml.safe_load((run / "dataset_stats.json").read_text())
+    assert stats["critic_warmup_loss"] < 0.9 * stats["critic_warmup_return_variance"]
+    kw = {"episode_steps": 60, "max_episode_steps": 60, "history": 2}
+    tuned = train(TrainConfig(
+        name="ft", env_kwargs=kw, eval_env_kwargs=kw, n_envs=2, total_timesteps=128,
+        eval_every=128, eval_seeds=[20_000], checkpoint_every=0,
+        algo_kwargs={"n_steps": 64, "batch_size": 64, "n_epochs": 1},
+        policy_kwargs={"net_arch": [32, 32]}, init_from=str(run / "model.zip"),
+        out_dir=str(tmp_path), progress_bar=False,
+    ))  # fmt: skip
+    assert (tuned / "model.zip").is_file()
+    assert _rollout(tuned).shape == (40, 1)
+
+
+def test_config_rejects_bad_fields(tmp_path):
+    with pytest.raises(ValueError, match=r"beta_decay=1\.5"):
+        _config(tmp_path, "x", beta_decay=1.5)
+    with pytest.raises(ValueError, match="iterations"):
+        _config(tmp_path, "x", iterations=0)
+    bad = tmp_path / "c.yaml"
+    bad.write_text("name: x\nbogus: 1\n")
+    with pytest.raises(ValueError, match="bogus"):
+        ImitationConfig.from_yaml(bad)
