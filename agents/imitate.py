@@ -149,41 +149,49 @@ def student_actions(policy: Any, obs: np.ndarray) -> np.ndarray:
     return np.clip(mean.numpy().astype(np.float64), -1.0, 1.0)
 
 
-def collect(cfg, venv, oracle, policy, obs, info, beta, rng, steps):
-    """``steps`` steps of the beta-mixture; returns the observations, oracle actions, the new
-    ``obs``/``info`` and the student-controlled share's |e| and openings."""
-    n = cfg.n_envs
+def collect(venv, expert, student, obs, info, beta, rng, steps):
+    """``steps`` steps of the beta-mixture of ``expert`` and ``student`` on ``venv``.
+
+    Args:
+        expert: a batched policy (``predict(obs, state, episode_start, deterministic)``; its
+            ``observe(env, info)`` is called after every step if it has one, as the oracle
+            needs); its action is recorded at every step.
+        student: ``student(obs) -> (n, 1) actions``; it drives each env at each step with
+            probability ``1 - beta``.
+
+    Returns:
+        The observations and the expert's actions (flattened over steps and envs), the new
+        ``obs`` and ``info``, and the student-driven steps' summed |e| [fraction of stroke],
+        summed openings and count.
+    """
+    n = venv.num_envs
     xs = np.empty((steps, n, obs.shape[1]), dtype=np.float32)
     ys = np.empty((steps, n), dtype=np.float32)
     starts = np.zeros(n, dtype=np.bool_)
+    observe = getattr(expert, "observe", None)
     student_err, student_open, student_steps = 0.0, 0.0, 0
     stroke = np.array([p.cylinder.stroke_m for p in venv.params])
-    ref_col = oracle.layout.reference
+    ref_col = venv.observation_layout.reference
     for k in range(steps):
         reference = obs[:, ref_col].astype(np.float64)  # the reference of this step
-        expert, _ = oracle.predict(obs, None, starts, True)
-        xs[k], ys[k] = obs, expert[:, 0]
-        act = expert.copy()
+        act, _ = expert.predict(obs, None, starts, True)
+        act = np.array(act, dtype=np.float64).reshape(n, 1)
+        xs[k], ys[k] = obs, act[:, 0]
         own = rng.random(n) >= beta  # the rows the student drives this step
         if own.any():
-            act[own, 0] = student_actions(policy, obs[own])[:, 0]
+            act[own, 0] = student(obs[own])[:, 0]
         obs, _, terminated, truncated, info = venv.step(act.astype(np.float32))
         starts = terminated | truncated
-        oracle.observe(venv, info)
+        if observe is not None:
+            observe(venv, info)
         if own.any():
             x = info["state"]["piston_position_m"] / stroke
-            e = np.abs(reference - x)
-            student_err += float(e[own].sum())
+            student_err += float(np.abs(reference - x)[own].sum())
             o = info["openings"]
             student_open += float((o["supply"] + o["exhaust"])[own].sum())
             student_steps += int(own.sum())
-    return (
-        xs.reshape(-1, obs.shape[1]),
-        ys.reshape(-1),
-        obs,
-        info,
-        (student_err, student_open, student_steps),
-    )
+    flat = (xs.reshape(-1, obs.shape[1]), ys.reshape(-1))
+    return (*flat, obs, info, (student_err, student_open, student_steps))
 
 
 def fit(policy, xs, ys, cfg, rng) -> float:
@@ -322,8 +330,9 @@ def imitate(cfg: ImitationConfig) -> Path:
         start = time.perf_counter()
         beta = cfg.beta_decay**it
         xs, ys, obs, info, (err, opens, own) = collect(
-            cfg, venv, oracle, policy, obs, info, beta, rng, cfg.steps_per_iteration
-        )
+            venv, oracle, lambda o: student_actions(policy, o), obs, info, beta, rng,
+            cfg.steps_per_iteration,
+        )  # fmt: skip
         xs_all.append(xs)
         ys_all.append(ys)
         collect_s = time.perf_counter() - start

@@ -11,7 +11,8 @@ Names:
 * ``agent:<name>`` — a shipped agent (``agents/shipped/``), or ``agent:<path>`` (a run
   folder or a ``.zip`` in one; a path contains a ``/`` or ends in ``.zip``): a trained SB3
   agent, evaluated through its exported actor (:mod:`agents.export`: batch-size independent
-  and fast; equal to SB3's deterministic ``predict`` within 1e-5).
+  and fast; equal to SB3's deterministic ``predict`` within 1e-5);
+* ``table:<file>`` — a distilled fixed-point lookup table (:mod:`agents.distill`).
 """
 
 from __future__ import annotations
@@ -33,11 +34,16 @@ def make_policy(spec: str) -> Any:
         from agents.policy import load_agent
 
         return with_exported_actor(load_agent(spec[len("agent:") :]))
+    if spec.startswith("table:"):
+        from agents.distill import TablePolicy
+
+        return TablePolicy.load(spec[len("table:") :])
     from baselines import CONTROLLERS
     from baselines import make_policy as make_controller
 
     if spec not in CONTROLLERS:
         raise ValueError(
-            f"unknown policy {spec!r}; valid: {sorted(CONTROLLERS)} or agent:<run folder>"
+            f"unknown policy {spec!r}; valid: {sorted(CONTROLLERS)}, agent:<run folder> "
+            "or table:<file>"
         )
     return make_controller(spec)
