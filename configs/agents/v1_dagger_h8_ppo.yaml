@@ -1,9 +1,9 @@
-# Oracle-guided RL: PPO fine-tuning of the DAgger student (configs/agents/v1_dagger.yaml,
+# Oracle-guided RL: PPO fine-tuning of the DAgger student (configs/agents/v1_dagger_h8.yaml,
 # python -m agents.imitate; its critic warmed up on the student's own returns) on the suite's
 # TRAIN split with the reward in % of stroke (see v1_residual_fuzzy.yaml), on the native
-# batched vector env. Same env, observation and reward as v1_ppo_scratch; a lower step size
+# batched vector env. Same env and reward as v1_ppo_scratch, 8 past positions and actions; a lower step size
 # and a small policy std (the student's log_std -1.5) so the first updates do not undo it.
-name: v1_dagger_ppo
+name: v1_dagger_h8_ppo
 algo: ppo
 env_id: PneumoActuatorRandomized-v1
 vec_env: native
@@ -11,20 +11,20 @@ env_kwargs:
   reference: {type: family_mixture}
   episode_steps: 1500
   max_episode_steps: 1500
-  history: 4
+  history: 8
   include_coil_resistance: true
   error_weight: 100.0
   opening_weight: 2.0
 n_envs: 8
 total_timesteps: 1500000
 seed: 100
-init_from: runs/v1_dagger/model.zip
+init_from: runs/v1_dagger_h8/model.zip
 eval_env_id: PneumoActuatorRandomized-v1
 eval_env_kwargs:
   reference: {type: family_mixture}
   episode_steps: 1500
   max_episode_steps: 1500
-  history: 4
+  history: 8
   include_coil_resistance: true
   error_weight: 100.0
   opening_weight: 2.0
