@@ -39,7 +39,7 @@ import yaml
 
 from pneumo_env.cliutil import ArgumentParser, cli_main
 from pneumo_env.errors import UserError
-from pneumo_env.files import read_text, write_text
+from pneumo_env.files import ensure_writable_dir, read_text, write_text
 from pneumo_env.provenance import git_revision, package_version
 
 Q15 = 32767
@@ -265,8 +265,9 @@ def main(argv: list[str] | None = None) -> int:
     for name in ("iterations", "steps", "n_envs"):
         if getattr(args, name) < 1:
             raise UserError(f"--{name.replace('_', '-')}={getattr(args, name)} must be >= 1")
-    if not args.ridge > 0:
-        raise UserError(f"--ridge={args.ridge} must be > 0")
+    if not args.ridge > 0 or not np.isfinite(args.ridge):
+        raise UserError(f"--ridge={args.ridge} must be a finite number > 0")
+    ensure_writable_dir(args.out.parent, "output folder")
     table, rows = distill(
         args.teacher, iterations=args.iterations, steps=args.steps, n_envs=args.n_envs,
         seed=args.seed, ridge=args.ridge,

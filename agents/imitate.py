@@ -45,7 +45,7 @@ import numpy as np
 import yaml
 
 from agents.train import _plant_version, save_model
-from pneumo_env.cliutil import ArgumentParser, cli_main
+from pneumo_env.cliutil import ArgumentParser, cli_main, user_input
 from pneumo_env.errors import UserError
 from pneumo_env.files import ensure_writable_dir, write_text
 from pneumo_env.loading import from_mapping, read_mapping
@@ -123,6 +123,23 @@ class ImitationConfig:
             except yaml.YAMLError:
                 raise UserError(f"--set {item!r}: the value is not valid YAML") from None
         return from_mapping(cls, data)
+
+
+def check_env(cfg: ImitationConfig) -> None:
+    """Build the env and the oracle once, so that a bad ID, option or oracle field fails
+    before any data is collected.
+
+    Raises:
+        UserError: naming the config field.
+    """
+    import gymnasium as gym
+
+    import pneumo_env  # noqa: F401  (registers the IDs)
+
+    with user_input("ImitationConfig.env_id/env_kwargs", (gym.error.Error,)):
+        gym.make(cfg.env_id, **cfg.env_kwargs).close()
+    with user_input("ImitationConfig.oracle"):
+        make_oracle(cfg)
 
 
 def make_oracle(cfg: ImitationConfig) -> Any:
@@ -390,6 +407,8 @@ def main(argv: list[str] | None = None) -> int:
                         help="override top-level config fields (YAML values)")  # fmt: skip
     args = parser.parse_args(argv)
     cfg = ImitationConfig.from_yaml(args.config, args.set)
+    check_env(cfg)
+    ensure_writable_dir(Path(cfg.out_dir) / cfg.name, "run folder")
     print(f"run written to {imitate(cfg)}")
     return 0
 

@@ -10,7 +10,7 @@ In the spirit of a fuzz suite, three tables of inputs and the expected answer:
   randomisation, fit options, training, residual and controller configs, reward weights):
   a ``ValueError`` whose message names the field, the value and what is allowed;
 * ``CLI_CASES``: every command line (``pneumo-env`` and its sub-commands,
-  ``python -m agents.train``, ``python -m agents.evaluate``,
+  ``python -m agents.train``, ``python -m agents.evaluate``, ``agents.imitate``, ``agents.distill``,
   ``python -m agents.sample_efficiency``) against user errors: exit code 2 and exactly one
   line on stderr naming the problem, never a traceback. A few run as real subprocesses.
 
@@ -50,6 +50,7 @@ from pneumo_env.validation import check_bool, check_int, yaml_number
 
 ROOT = Path(__file__).resolve().parents[1]
 PPO_CONFIG = ROOT / "configs" / "agents" / "ppo_randomized.yaml"
+DAGGER_CONFIG = ROOT / "configs" / "agents" / "v1_dagger.yaml"
 PNG = (ROOT / "docs" / "figures" / "learning_curves.png").read_bytes()[:4096]
 
 
@@ -312,6 +313,18 @@ def _agents_eval(*argv):
     return main, list(argv)
 
 
+def _imitate(*argv):
+    from agents.imitate import main
+
+    return main, ["--config", *argv]
+
+
+def _distill(*argv):
+    from agents.distill import main
+
+    return main, list(argv)
+
+
 def _sample_eff(*argv):
     from agents.sample_efficiency import main
 
@@ -430,6 +443,23 @@ CLI_CASES = [
     ("agents.evaluate no folder", _agents_eval,
      ["--agents", "{missing.yaml}", "--baselines", "--out", OUT], "no trained model at"),
     ("sample_efficiency level", _sample_eff, ["{run}", "--levels", "bogus"], "unknown controller"),
+    ("imitate missing config", _imitate, ["{missing.yaml}"], "No such file"),
+    ("imitate unknown key", _imitate, [str(DAGGER_CONFIG), "--set", "bogus=1"], "no field 'bogus'"),
+    ("imitate beta", _imitate, [str(DAGGER_CONFIG), "--set", "beta_decay=1.5"], "beta_decay=1.5"),
+    ("imitate unknown env", _imitate,
+     [str(DAGGER_CONFIG), "--set", "env_id=Nope-v0", "out_dir=" + OUT], "env_id"),
+    ("imitate bad oracle", _imitate,
+     [str(DAGGER_CONFIG), "--set", "oracle={horizon: 0}", "out_dir=" + OUT], "horizon"),
+    ("imitate out under a file", _imitate,
+     [str(DAGGER_CONFIG), "--set", "out_dir={under_file}"], "cannot write"),
+    ("distill missing teacher", _distill,
+     ["--teacher", "{missing.yaml}", "--out", OUT + "/t.yaml"], "no trained model"),
+    ("distill iterations 0", _distill,
+     ["--teacher", "v1_ppo_scratch", "--out", OUT + "/t.yaml", "--iterations", "0"], ">= 1"),
+    ("distill ridge 0", _distill,
+     ["--teacher", "v1_ppo_scratch", "--out", OUT + "/t.yaml", "--ridge", "0"], "> 0"),
+    ("distill out under a file", _distill,
+     ["--teacher", "v1_ppo_scratch", "--out", "{under_file}/t.yaml"], "cannot write"),
 ]  # fmt: skip
 
 
