@@ -94,15 +94,24 @@ def _tune_trainable(config: dict[str, Any]) -> None:  # pragma: no cover - runs 
     tune.report(run_trial(config["trial"]))
 
 
+def absolute_paths(trial: dict[str, Any]) -> dict[str, Any]:
+    """The trial with its ``out_dir`` and ``init_from`` made absolute (from this process's
+    working folder): Ray Tune runs a trial in a working folder of its own, where a relative
+    ``runs`` or ``runs/x/model.zip`` would not be these."""
+    out = {**trial, "out_dir": str(Path(trial.get("out_dir", "runs")).resolve())}
+    if out.get("init_from"):
+        out["init_from"] = str(Path(out["init_from"]).resolve())
+    return out
+
+
 def run_sweep(
     trials: list[dict[str, Any]], *, ray: bool = False, address: str | None = None
 ) -> list[dict[str, Any]]:
     """Run the trials locally (in order) or as Ray Tune trials; rows in trial order.
 
-    Each trial's ``out_dir`` is made absolute first: Ray Tune runs a trial in a working
-    folder of its own, where a relative ``runs`` would not be this ``runs``.
+    Each trial's paths are made absolute first (:func:`absolute_paths`).
     """
-    trials = [{**t, "out_dir": str(Path(t.get("out_dir", "runs")).resolve())} for t in trials]
+    trials = [absolute_paths(t) for t in trials]
     if not ray:
         return [run_trial(t) for t in trials]
     from ray import tune

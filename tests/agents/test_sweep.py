@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from agents.sweep import parse_grid, run_sweep, trial_configs
+from agents.sweep import absolute_paths, parse_grid, run_sweep, trial_configs
 
 
 def _base(out_dir) -> dict:
@@ -46,6 +46,15 @@ def test_grid_and_trial_names() -> None:
 
 
 @pytest.mark.slow
+def test_trial_paths_are_made_absolute_for_ray(tmp_path, monkeypatch) -> None:
+    """A Ray trial runs in a folder of its own: out_dir and init_from must not be relative."""
+    monkeypatch.chdir(tmp_path)
+    t = absolute_paths({"name": "x", "out_dir": "runs", "init_from": "runs/a/model.zip"})
+    assert t["out_dir"] == str(tmp_path / "runs")
+    assert t["init_from"] == str(tmp_path / "runs" / "a" / "model.zip")
+    assert "init_from" not in absolute_paths({"name": "x"})
+
+
 def test_ray_sweep_of_two_trials_equals_local(tmp_path, monkeypatch) -> None:
     ray = pytest.importorskip("ray", reason="the [scale] extra (Ray) is not installed")
     from stable_baselines3 import PPO
