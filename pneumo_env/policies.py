@@ -11,7 +11,8 @@ Names:
 * ``agent:<name>`` — a shipped agent (``agents/shipped/``), or ``agent:<path>`` (a run
   folder or a ``.zip`` in one; a path contains a ``/`` or ends in ``.zip``): a trained SB3
   agent, evaluated through its exported actor (:mod:`agents.export`: batch-size independent
-  and fast; equal to SB3's deterministic ``predict`` within 1e-5);
+  and fast; equal to SB3's deterministic ``predict`` within 1e-5) — a RecurrentPPO agent
+  through SB3's own batched ``predict``, which carries the LSTM state;
 * ``table:<file>`` — a distilled fixed-point lookup table (:mod:`agents.distill`).
 """
 
@@ -33,7 +34,10 @@ def make_policy(spec: str) -> Any:
         from agents.export import with_exported_actor
         from agents.policy import load_agent
 
-        return with_exported_actor(load_agent(spec[len("agent:") :]))
+        policy = load_agent(spec[len("agent:") :])
+        if policy.files.config.get("algo") == "recurrent_ppo":
+            return policy  # an LSTM: SB3's own batched predict, carrying its hidden state
+        return with_exported_actor(policy)
     if spec.startswith("table:"):
         from agents.distill import TablePolicy
 

@@ -204,3 +204,22 @@ def test_init_from_continues_a_saved_model(tmp_path):
     assert np.max(np.abs(a - b)) < 0.5  # ... a small step away from it, not a fresh network
     with pytest.raises(ValueError, match="init_from"):
         _method(tmp_path, "bad", init_from=str(tmp_path / "missing.zip"))
+
+
+@pytest.mark.slow
+def test_recurrent_agent_runs_in_the_suite_with_its_lstm_state(tmp_path):
+    """The suite runs a RecurrentPPO agent through SB3's batched predict (no exported actor):
+    a batch of 3 seeds gives each seed's row of a batch of one, so every row carries its own
+    LSTM state."""
+    from pneumo_env.evaluation.suite import run_jobs, suite_jobs
+
+    run = train(_method(tmp_path, "lstm", **METHODS["recurrent_ppo"]))
+    spec = f"agent:{run}"
+    together = run_jobs(suite_jobs([spec], ["step_ladder"], ["default"], [9000, 9001, 9002],
+                                   steps=80))  # fmt: skip
+    alone = [run_jobs(suite_jobs([spec], ["step_ladder"], ["default"], [s], steps=80))[0]
+             for s in (9000, 9001, 9002)]  # fmt: skip
+    for a, b in zip(together, alone, strict=True):
+        assert a["seed"] == b["seed"]
+        assert a["mean_abs_error_pct"] == pytest.approx(b["mean_abs_error_pct"], rel=1e-5)
+        assert a["openings_total"] == b["openings_total"]
