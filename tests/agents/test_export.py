@@ -82,3 +82,23 @@ def test_onnx_export_agrees_with_the_original(algo: str, run: str, tmp_path) -> 
         x = obs if vecnorm is None else actor.normalize(obs.astype(np.float64)).astype(np.float32)
         expected, _ = model.predict(x, deterministic=True)
         np.testing.assert_allclose(got, expected, rtol=0, atol=1e-5)
+
+
+@pytest.mark.parametrize("name", __import__("agents.catalog").catalog.shipped_names())
+def test_every_shipped_agent_exports_to_onnx_within_1e5(name: str, tmp_path) -> None:
+    """Each shipped agent's deterministic policy (the network; a residual agent's base
+    controller stays classic code) as ONNX agrees with SB3's predict to 1e-5 on 3000
+    observations drawn from its observation space."""
+    ort = pytest.importorskip("onnxruntime")
+
+    from agents.catalog import locate
+    from agents.export import to_onnx
+    from agents.policy import load_model
+
+    model = load_model(locate(name))
+    path = to_onnx(actor_from_sb3(model), tmp_path / f"{name}.onnx")
+    session = ort.InferenceSession(str(path), providers=["CPUExecutionProvider"])
+    obs = _observations(model.observation_space, 3000, seed=5)
+    expected, _ = model.predict(obs, deterministic=True)
+    got = session.run(["action"], {"observation": obs})[0]
+    np.testing.assert_allclose(got, expected, rtol=0, atol=1e-5)
