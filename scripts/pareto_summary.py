@@ -38,8 +38,9 @@ def main() -> None:
     for r in rows:
         key = (r["reference"], r["plant_set"], r["seed"])
         by[key][r["policy"]] = (float(r["mean_abs_error_pct"]), float(r["openings_per_min"]))
-    agents = [p for p in policies if p.startswith("agent:")]
-    classic = [p for p in policies if not p.startswith("agent:")]
+    learned = ("agent:", "table:")  # trained agents and tables distilled from them
+    agents = [p for p in policies if p.startswith(learned)]
+    classic = [p for p in policies if not p.startswith(learned)]
     print()
     print("| agent | " + " | ".join(f"better on both than {c}" for c in classic) + " |")
     print("|---|" + "---|" * len(classic))

@@ -28,6 +28,8 @@ SOURCES = {
     "v1_residual_fuzzy": "runs/v1_residual_fuzzy_w2_long",
     "v1_ppo_scratch": "runs/v1_ppo_scratch",
     "v1_sac_scratch": "runs/v1_sac_scratch",
+    "v1_dagger_ppo": "runs/v1_dagger_h8_ppo__opening_weight=0.5_s100",
+    "v1_dagger_ppo_w1": "runs/v1_dagger_h8_ppo__opening_weight=1_s100",
 }
 """The run folder each demo agent ships from (the opening-weight sweep's trials keep their
 names in runs/; chosen on validation seeds, docs/agents.md)."""
