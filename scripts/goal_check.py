@@ -38,7 +38,7 @@ def main() -> None:
     )
     for agent in args.agent:
         print(f"\n### {agent}\n")
-        head = "| controller | cells | better on both (significant) | worse: error | worse: openings |"
+        head = "| controller | cells | better on both | worse: error | worse: openings |"
         print(head)
         print("|---|---|---|---|---|")
         for c in controllers:
