@@ -44,9 +44,8 @@ from typing import Any
 import numpy as np
 import yaml
 
-from agents.train import _plant_version, save_model
+from agents.train import _plant_version, apply_overrides, save_model
 from pneumo_env.cliutil import ArgumentParser, cli_main, user_input
-from pneumo_env.errors import UserError
 from pneumo_env.files import ensure_writable_dir, write_text
 from pneumo_env.loading import from_mapping, read_mapping
 from pneumo_env.provenance import git_revision, package_version
@@ -113,15 +112,7 @@ class ImitationConfig:
         Raises:
             UserError: a missing or malformed file, a bad override, an unknown or invalid field.
         """
-        data = read_mapping(path, "ImitationConfig")
-        for item in overrides or []:
-            key, sep, value = item.partition("=")
-            if not sep or not key.strip():
-                raise UserError(f"--set expects key=value, got {item!r}")
-            try:
-                data[key.strip()] = yaml.safe_load(value)
-            except yaml.YAMLError:
-                raise UserError(f"--set {item!r}: the value is not valid YAML") from None
+        data = apply_overrides(read_mapping(path, "ImitationConfig"), overrides)
         return from_mapping(cls, data)
 
 

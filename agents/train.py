@@ -37,6 +37,23 @@ ALGOS = ("ppo", "sac", "recurrent_ppo")
 VEC_ENVS = ("dummy", "subproc", "native")
 
 
+def apply_overrides(data: dict[str, Any], overrides: list[str] | None) -> dict[str, Any]:
+    """``data`` with each ``key=value`` of ``overrides`` set (values parsed as YAML).
+
+    Raises:
+        UserError: an override is not ``key=value`` or its value is not valid YAML.
+    """
+    for item in overrides or []:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise UserError(f"--set expects key=value, got {item!r}")
+        try:
+            data[key.strip()] = yaml.safe_load(value)
+        except yaml.YAMLError:
+            raise UserError(f"--set {item!r}: the value is not valid YAML") from None
+    return data
+
+
 @dataclass
 class TrainConfig:
     """One training run."""
@@ -153,15 +170,7 @@ class TrainConfig:
             UserError: the file is missing, binary, invalid YAML, empty or not a mapping; an
                 override is not ``key=value``; a field is unknown or invalid.
         """
-        data = read_mapping(path, "TrainConfig")
-        for item in overrides or []:
-            key, sep, value = item.partition("=")
-            if not sep or not key.strip():
-                raise UserError(f"--set expects key=value, got {item!r}")
-            try:
-                data[key.strip()] = yaml.safe_load(value)
-            except yaml.YAMLError:
-                raise UserError(f"--set {item!r}: the value is not valid YAML") from None
+        data = apply_overrides(read_mapping(path, "TrainConfig"), overrides)
         return cls.from_dict(data)
 
 
