@@ -202,32 +202,38 @@ def collect(venv, expert, student, obs, info, beta, rng, steps):
     return (*flat, obs, info, (student_err, student_open, student_steps))
 
 
-def fit(policy, xs, ys, cfg, rng) -> float:
-    """``cfg.epochs`` passes of minibatch MSE regression of the actor's mean onto ``ys``;
-    returns the last epoch's mean loss."""
+def regress(params, predict, x, y, cfg, rng) -> float:
+    """``cfg.epochs`` passes of minibatch MSE regression of ``predict(x)`` onto ``y`` (both
+    (n, 1) tensors), Adam on ``params``; returns the last epoch's mean loss."""
     import torch
 
-    opt = torch.optim.Adam(
-        list(policy.mlp_extractor.policy_net.parameters()) + list(policy.action_net.parameters()),
-        lr=cfg.learning_rate,
-    )
-    x_all = torch.as_tensor(xs)
-    y_all = torch.as_tensor(ys)[:, None]
-    n = len(ys)
+    opt = torch.optim.Adam(params, lr=cfg.learning_rate)
     loss_sum = 0.0
     for _ in range(cfg.epochs):
-        order = torch.as_tensor(rng.permutation(n))
+        order = torch.as_tensor(rng.permutation(len(y)))
         loss_sum, batches = 0.0, 0
-        for i in range(0, n, cfg.batch_size):
+        for i in range(0, len(y), cfg.batch_size):
             idx = order[i : i + cfg.batch_size]
-            mean = policy.get_distribution(x_all[idx]).distribution.mean
-            loss = torch.nn.functional.mse_loss(mean, y_all[idx])
+            loss = torch.nn.functional.mse_loss(predict(x[idx]), y[idx])
             opt.zero_grad()
             loss.backward()
             opt.step()
             loss_sum, batches = loss_sum + loss.item(), batches + 1
         loss_sum /= batches
     return loss_sum
+
+
+def fit(policy, xs, ys, cfg, rng) -> float:
+    """Regress the actor's Gaussian mean onto the expert's actions ``ys``."""
+    import torch
+
+    params = list(policy.mlp_extractor.policy_net.parameters()) + list(
+        policy.action_net.parameters()
+    )
+    return regress(
+        params, lambda x: policy.get_distribution(x).distribution.mean,
+        torch.as_tensor(xs), torch.as_tensor(ys)[:, None], cfg, rng,
+    )  # fmt: skip
 
 
 def warm_up_critic(cfg, venv, policy, obs, rng) -> float:
@@ -260,20 +266,8 @@ def warm_up_critic(cfg, venv, policy, obs, rng) -> float:
     x = torch.as_tensor(xs[:keep].reshape(-1, obs.shape[1]))
     y = torch.as_tensor(returns[:keep].reshape(-1, 1), dtype=torch.float32)
     params = list(policy.mlp_extractor.value_net.parameters()) + list(policy.value_net.parameters())
-    opt = torch.optim.Adam(params, lr=cfg.learning_rate)
-    loss_sum = 0.0
-    for _ in range(cfg.epochs):
-        order = torch.as_tensor(rng.permutation(len(y)))
-        loss_sum, batches = 0.0, 0
-        for i in range(0, len(y), cfg.batch_size):
-            idx = order[i : i + cfg.batch_size]
-            loss = torch.nn.functional.mse_loss(policy.predict_values(x[idx]), y[idx])
-            opt.zero_grad()
-            loss.backward()
-            opt.step()
-            loss_sum, batches = loss_sum + loss.item(), batches + 1
-        loss_sum /= batches
-    return loss_sum, float(y.var(unbiased=False))
+    loss = regress(params, policy.predict_values, x, y, cfg, rng)
+    return loss, float(y.var(unbiased=False))
 
 
 def run_config(cfg: ImitationConfig, rows: list[dict[str, Any]]) -> dict[str, Any]:
