@@ -29,6 +29,7 @@ suite's TRAIN split (the teacher's own training env, env seeds ``seed`` ...).
 from __future__ import annotations
 
 import dataclasses
+import functools
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -97,14 +98,16 @@ class TablePolicy:
         """The env options it needs (merged into the evaluation env by the suite)."""
         return dict(self.observation)
 
+    @functools.cached_property
     def _layout(self):
+        """The observation layout (built once, not at every step)."""
         from pneumo_env.envs.observation import ObservationLayout
 
         return ObservationLayout.from_env_kwargs(self.env_kwargs)
 
     def features(self, obs: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(e, y, dy) of each observation row."""
-        lay = self._layout()
+        lay = self._layout
         obs = np.asarray(obs, dtype=np.float64).reshape(-1, lay.size)
         y = obs[:, lay.position]
         return obs[:, lay.error], y, y - obs[:, lay.position_history.start]
