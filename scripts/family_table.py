@@ -16,9 +16,13 @@ def main() -> None:
     args = p.parse_args()
     with open(args.rows, newline="") as fh:
         rows = list(csv.DictReader(fh))
-    policies = args.policies or list(dict.fromkeys(r["policy"] for r in rows))
+    known = list(dict.fromkeys(r["policy"] for r in rows))
+    unknown = [q for q in args.policies if q not in known]
+    if unknown:
+        raise SystemExit(f"no rows for {unknown}; the file's policies: {known}")
+    policies = args.policies or known
     refs = list(dict.fromkeys(r["reference"] for r in rows))
-    names = [q.removeprefix("agent:runs/") for q in policies]
+    names = [q.removeprefix("agent:runs/").removeprefix("agent:") for q in policies]
     print("| family | " + " | ".join(names) + " |")
     print("|---|" + "---|" * len(policies))
     for ref in refs:

@@ -97,13 +97,29 @@ def job_references(job: Job, dt: float) -> tuple[list[np.ndarray], int, str]:
     return [fam.reference(s, steps + 1, dt) for s in job.seeds], steps, fam.name
 
 
-def run_job(
-    job: Job, factory: PolicyFactory | None = None, threads: int | None = None
-) -> list[dict[str, Any]]:
-    """Run ``job``; one row per seed with its identifiers, metrics and episode parameters.
+@dataclass
+class JobTraces:
+    """What one job's episodes did, one column per seed: ``(steps, n)`` arrays of the samples
+    after each period (index k is the end of period k + 1)."""
 
-    ``threads``: threads of the vector env's plant step (None: every core; the rows do not
-    depend on it)."""
+    time_s: np.ndarray
+    """(steps,) end of each period [s]."""
+    reference: np.ndarray
+    position: np.ndarray
+    """True piston position [fraction of stroke]."""
+    duty: np.ndarray
+    """Signed duty applied (supply − exhaust)."""
+    openings: np.ndarray
+    """(steps, n, 2) supply and exhaust openings in each period."""
+    feasible: np.ndarray
+    family: str
+    cpu_s: float
+
+
+def job_traces(
+    job: Job, factory: PolicyFactory | None = None, threads: int | None = None
+) -> JobTraces:
+    """Run ``job`` and return its per-period samples (:func:`run_job` reduces them to rows)."""
     from pneumo_env.envs.vector import PneumoActuatorVectorEnv
     from pneumo_env.params import plant_params
 
@@ -155,14 +171,25 @@ def run_job(
         openings[k, :, 1] = o["exhaust"]
         reference[k] = obs[:, 1]
     cpu = time.process_time() - start
+    venv.close()
     t = np.arange(1, steps + 1) * base.period_s
-    windows = (
-        THESIS_WINDOWS_S if family == "driving_thesis" and steps * base.period_s >= 1360 else ()
-    )
+    return JobTraces(t, reference, position, duty, openings, feasible, family, cpu)
+
+
+def run_job(
+    job: Job, factory: PolicyFactory | None = None, threads: int | None = None
+) -> list[dict[str, Any]]:
+    """Run ``job``; one row per seed with its identifiers, metrics and episode parameters.
+
+    ``threads``: threads of the vector env's plant step (None: every core; the rows do not
+    depend on it)."""
+    tr = job_traces(job, factory, threads)
+    steps, n = tr.position.shape
+    windows = THESIS_WINDOWS_S if tr.family == "driving_thesis" and tr.time_s[-1] >= 1360 else ()
     rows = []
     for i, seed in enumerate(job.seeds):
-        m = trajectory_metrics(t, reference[:, i], position[:, i], duty[:, i], openings[:, i],
-                               windows=windows)  # fmt: skip
+        m = trajectory_metrics(tr.time_s, tr.reference[:, i], tr.position[:, i], tr.duty[:, i],
+                               tr.openings[:, i], windows=windows)  # fmt: skip
         rows.append(
             {
                 "policy": job.policy,
@@ -171,12 +198,11 @@ def run_job(
                 "seed": int(seed),
                 "steps": steps,
                 "plant_version": job.plant_version,
-                "feasible": bool(feasible[i]),
+                "feasible": bool(tr.feasible[i]),
                 **m,
-                "cpu_s_per_seed": cpu / n,
+                "cpu_s_per_seed": tr.cpu_s / n,
             }
         )
-    venv.close()
     return rows
 
 

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from pneumo_env.evaluation.scoreboard import pareto_front, summarize_rows, write_report
-from pneumo_env.evaluation.suite import Job, run_job, run_jobs, suite_jobs
+from pneumo_env.evaluation.suite import Job, job_traces, run_job, run_jobs, suite_jobs
 
 TIMING = {"cpu_s_per_seed"}
 
@@ -41,6 +41,21 @@ def test_a_seed_fixes_reference_and_plant() -> None:
     a = run_job(Job("pid", "sine", "hot_coils", (1003,), steps=200))[0]
     b = run_job(Job("pid", "sine", "hot_coils", (1004, 1003), steps=200))[1]
     _same([a], [b])
+
+
+def test_traces_are_the_rows_episodes() -> None:
+    """``job_traces`` is the episode ``run_job`` scores: its samples give the row's metrics."""
+    job = Job("pid", "step_ladder", "default", (1000, 1001), steps=300)
+    tr = job_traces(job)
+    rows = run_job(job)
+    assert tr.position.shape == tr.reference.shape == tr.duty.shape == (300, 2)
+    assert tr.openings.shape == (300, 2, 2)
+    assert tr.time_s[0] == pytest.approx(0.02) and tr.time_s[-1] == pytest.approx(6.0)
+    for i, row in enumerate(rows):
+        err = 100.0 * np.mean(np.abs(tr.reference[:, i] - tr.position[:, i]))
+        assert err == pytest.approx(row["mean_abs_error_pct"], rel=1e-12)
+        assert int(tr.openings[:, i].sum()) == row["openings_total"]
+    assert rows[0]["mean_abs_error_pct"] != rows[1]["mean_abs_error_pct"]
 
 
 def test_reference_file_shorter_than_the_episode(tmp_path) -> None:
