@@ -147,31 +147,57 @@ def pareto_points(summary: Sequence[dict[str, Any]], reference: str) -> dict[str
             for p, v in pts.items()}  # fmt: skip
 
 
+LEARNED_PREFIXES = ("agent:", "table:")
+"""Policy names of trained agents and of tables distilled from them; the rest are controllers."""
+
+
 def plot_pareto(summary: Sequence[dict[str, Any]], reference: str, path: Path) -> Path:
-    """The Pareto chart of ``reference`` as PNG."""
+    """The Pareto chart of ``reference`` as PNG.
+
+    Each policy is a numbered marker (controllers: blue squares, agents: red circles, distilled
+    tables: orange triangles) with its name and values in the key beside the axes, so that
+    20 close points stay legible; the error axis is logarithmic when the errors span more than
+    a factor 4."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker
 
     pts = pareto_points(summary, reference)
     front = pareto_front(pts)
-    fig, ax = plt.subplots(figsize=(6.4, 4.4))
-    for name, (x, y) in pts.items():
-        agent = name.startswith("agent:")
-        ax.scatter([x], [y], marker="o" if agent else "s", s=36,
-                   color="tab:red" if agent else "tab:blue", zorder=3)  # fmt: skip
-        ax.annotate(name.removeprefix("agent:"), (x, y), textcoords="offset points",
-                    xytext=(4, 4), fontsize=7)  # fmt: skip
+    fig, (ax, key) = plt.subplots(1, 2, figsize=(10.5, 5.0), width_ratios=(1.55, 1.0))
+    style = {"agent:": ("o", "tab:red"), "table:": ("^", "tab:orange")}
+    lines = []
+    for i, (name, (x, y)) in enumerate(pts.items(), start=1):
+        marker, color = next((v for k, v in style.items() if name.startswith(k)),
+                             ("s", "tab:blue"))  # fmt: skip
+        on_front = name in front
+        ax.scatter([x], [y], marker=marker, s=42, color=color, zorder=3,
+                   edgecolors="k" if on_front else "none", linewidths=0.8)  # fmt: skip
+        ax.annotate(str(i), (x, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
+        label = name.removeprefix("agent:").removeprefix("runs/")
+        lines.append(f"{i:>2} {'*' if on_front else ' '} {label}  {y:.3f} / {x:.0f}")
+    ys = [y for _, y in pts.values() if math.isfinite(y) and y > 0]
+    if ys and max(ys) > 4.0 * min(ys):
+        ax.set_yscale("log")
+        plain = matplotlib.ticker.FuncFormatter(lambda v, _: f"{v:g}")
+        ax.yaxis.set_major_formatter(plain)
+        ax.yaxis.set_minor_formatter(plain)
+        ax.tick_params(axis="y", which="minor", labelsize=7)
     if len(front) > 1:
         ax.plot([pts[n][0] for n in front], [pts[n][1] for n in front], "k--", lw=0.8,
-                label="Pareto front")  # fmt: skip
+                label="Pareto front (* in the key)")  # fmt: skip
         ax.legend(fontsize=7, loc="upper right")
     ax.set_xlabel("valve openings per minute (both valves)")
     ax.set_ylabel("mean |error| [% of stroke]")
     ax.set_title(f"{reference}: error against valve wear (mean over plant sets and seeds)",
                  fontsize=9)  # fmt: skip
-    ax.grid(alpha=0.3)
+    ax.grid(alpha=0.3, which="both")
+    key.axis("off")
+    key.text(0.0, 1.0, "policy  error [% stroke] / openings per min\n" + "\n".join(lines),
+             va="top", ha="left", family="monospace", fontsize=6.5,
+             transform=key.transAxes)  # fmt: skip
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
