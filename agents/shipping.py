@@ -33,6 +33,8 @@ GOLDEN_SEED = 0
 GOLDEN_STEPS = 400
 """PWM periods (8 s) of the golden evaluation."""
 EXTRA_FILES = ("learning_curve.csv", "final_eval.json")
+SCORES = "suite_scores.json"
+"""The agent's scores on the benchmark suite's TEST split, from the committed scoreboard."""
 """Training records copied beside the model when present (for ``agents.evaluate``'s curves)."""
 
 
@@ -92,8 +94,9 @@ def _dump_yaml(data: dict[str, Any], header: str) -> str:
 
 
 def ship(
-    run: str | Path, dest: Path, name: str | None = None, command: str = "", source: str = ""
-) -> Path:
+    run: str | Path, dest: Path, name: str | None = None, command: str = "", source: str = "",
+    scores: dict[str, Any] | None = None,
+) -> Path:  # fmt: skip
     """Copy the run folder (or ``.zip`` inside one) ``run`` into ``dest/<name>/``.
 
     Args:
@@ -102,6 +105,8 @@ def ship(
         name: shipped name (default: the run folder's name).
         command: the command that shipped it (recorded in the manifest).
         source: how to name ``run`` in the records (default: ``run`` as given).
+        scores: the agent's benchmark-suite scores (:func:`suite_scores`), written as
+            ``suite_scores.json`` (None: none).
 
     Returns:
         The shipped agent's folder. Its ``version`` is that of the agent it replaces if
@@ -130,6 +135,8 @@ def ship(
         src = Path(files.folder) / extra
         if src.is_file():
             shutil.copyfile(src, stage / extra)
+    if scores is not None:
+        (stage / SCORES).write_text(json.dumps(scores, indent=1) + "\n")
     policy = SB3Policy(stage)
     golden = record_golden(policy)
     (stage / catalog.GOLDEN).write_text(json.dumps(golden, indent=1) + "\n")
@@ -167,12 +174,13 @@ def _same_agent(old: Path, new: Path, digests: dict[str, str]) -> bool:
 
 def ship_set(
     runs: list[Path], dest: Path, command: str = "", root: Path | None = None,
-    names: list[str | None] | None = None,
+    names: list[str | None] | None = None, scores: dict[str, dict[str, Any]] | None = None,
 ) -> list[Path]:  # fmt: skip
     """Ship exactly ``runs`` into ``dest``: agents of other names are removed from it.
 
     ``names[i]`` (or None) names run ``i``'s shipped agent (default: its folder's name).
-    Sources are recorded relative to ``root`` (the checkout) when inside it."""
+    Sources are recorded relative to ``root`` (the checkout) when inside it. ``scores[name]``
+    (if any) is that agent's ``suite_scores.json``."""
     given = names or [None] * len(runs)
     names = [
         n or (Path(r).name if Path(r).suffix != ".zip" else Path(r).parent.name)
@@ -186,11 +194,43 @@ def ship_set(
         source = str(run)
         if root is not None and Path(run).resolve().is_relative_to(root):
             source = str(Path(run).resolve().relative_to(root))
-        out.append(ship(run, dest, name, command, source))
+        out.append(ship(run, dest, name, command, source, (scores or {}).get(name)))
     for d in dest.iterdir():
         if d.is_dir() and d.name not in names:
             shutil.rmtree(d)
     return out
+
+
+def suite_scores(rows: list[dict[str, str]], policy: str, run: dict[str, Any]) -> dict | None:
+    """``policy``'s means on a suite's ``rows.csv`` rows (overall, per family, per plant set:
+    mean abs. error [% of stroke] and openings per minute), with the suite run's command and
+    revision (``run.json``); None if the rows do not contain ``policy``."""
+    import numpy as np
+
+    mine = [r for r in rows if r["policy"] == policy]
+    if not mine:
+        return None
+
+    def means(sub: list[dict[str, str]]) -> dict[str, float]:
+        err = np.mean([float(r["mean_abs_error_pct"]) for r in sub])
+        ops = np.mean([float(r["openings_per_min"]) for r in sub])
+        return {"mean_abs_error_pct": round(float(err), 4),
+                "openings_per_min": round(float(ops), 1), "episodes": len(sub)}  # fmt: skip
+
+    def by(key: str) -> dict[str, dict[str, float]]:
+        groups = list(dict.fromkeys(r[key] for r in mine))
+        return {g: means([r for r in mine if r[key] == g]) for g in groups}
+
+    return {
+        "split": "TEST",
+        "seeds": sorted({int(r["seed"]) for r in mine}),
+        "evaluated_as": policy,
+        "suite_command": run.get("command", ""),
+        "suite_git_revision": run.get("git_revision", ""),
+        "overall": means(mine),
+        "per_family": by("reference"),
+        "per_plant_set": by("plant_set"),
+    }
 
 
 def _versions() -> dict[str, str]:

@@ -9,13 +9,16 @@ Usage::
 
 Each shipped agent gets its model (and ``vecnormalize.pkl``), its frozen resolved config
 (a residual agent's base controller with every field of its config), a golden evaluation
-record that it must reproduce exactly, and a manifest (version, source, SHA-256 of each
-file). Commit the result; ``tests/packaging/test_shipped_agents.py`` checks it.
+record that it must reproduce exactly, its TEST-split suite scores from the committed
+scoreboard (``suite_scores.json``, overall, per family and per plant set; ``--scores``) and a
+manifest (version, source, SHA-256 of each file). Commit the result;
+``tests/packaging/test_shipped_agents.py`` checks it.
 """
 
 from __future__ import annotations
 
 import argparse
+import csv
 import json
 import sys
 from pathlib import Path
@@ -23,6 +26,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 DEST = ROOT / "agents" / "shipped"
 """The shipped set of the checkout (package data of ``agents``)."""
+SCOREBOARD = ROOT / "docs" / "scoreboard"
+"""The committed TEST-split scoreboard (``pneumo-env evaluate``), source of suite_scores.json."""
 SOURCES = {
     "v1_residual_pid": "runs/v1_residual_pid__opening_weight=2_s100",
     "v1_residual_fuzzy": "runs/v1_residual_fuzzy_w2_long",
@@ -48,6 +53,11 @@ def main(argv: list[str] | None = None) -> int:
     )
     p.add_argument("--dest", type=Path, default=DEST, help="the shipped set's folder")
     p.add_argument("--verify", action="store_true", help="only replay the golden records")
+    p.add_argument(
+        "--scores", type=Path, default=SCOREBOARD,
+        help="suite folder whose TEST rows give each agent's suite_scores.json (the agent as "
+        "agent:NAME or agent:SOURCE; default %(default)s)",
+    )  # fmt: skip
     args = p.parse_args(argv)
     if args.verify:
         for name in catalog.shipped_names():
@@ -58,9 +68,24 @@ def main(argv: list[str] | None = None) -> int:
     runs = [Path(s.rpartition("::")[0] or s) for s in specs]
     names = [s.rpartition("::")[2] if "::" in s else None for s in specs]
     command = " ".join(["python scripts/ship_agents.py", *(argv or sys.argv[1:])])
-    for d in shipping.ship_set(runs, args.dest, command, ROOT, names):
+    scores = {}
+    if (args.scores / "rows.csv").is_file():
+        with open(args.scores / "rows.csv", newline="") as fh:
+            rows = list(csv.DictReader(fh))
+        run = json.loads((args.scores / "run.json").read_text())
+        for run_dir, given in zip(runs, names, strict=True):
+            name = given or run_dir.name
+            full = run_dir.resolve()
+            rel = full.relative_to(ROOT) if full.is_relative_to(ROOT) else run_dir
+            for alias in (f"agent:{name}", f"agent:{rel}"):
+                found = shipping.suite_scores(rows, alias, run)
+                if found is not None:
+                    scores[name] = found
+                    break
+    for d in shipping.ship_set(runs, args.dest, command, ROOT, names, scores):
         manifest = json.loads((d / catalog.MANIFEST).read_text())
-        print(f"shipped {d.name} v{manifest['version']} from {manifest['source']}")
+        note = "with TEST scores" if d.name in scores else "no TEST scores found"
+        print(f"shipped {d.name} v{manifest['version']} from {manifest['source']} ({note})")
     return 0
 
 

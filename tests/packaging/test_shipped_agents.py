@@ -134,3 +134,35 @@ def test_ship_is_one_command_and_keeps_the_version_of_an_unchanged_agent(tmp_pat
     (other / "config.yaml").write_text(yaml.safe_dump({**cfg, "algo": "ppo"}))
     shipping.ship(other, dest)
     assert json.loads((dest / "v1_sac_scratch" / catalog.MANIFEST).read_text())["version"] == 2
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_a_shipped_agent_carries_its_test_split_scores(name):
+    """suite_scores.json: TEST seeds only, every family and plant set, and (in the checkout)
+    equal to the committed scoreboard's rows of the agent."""
+    import csv
+
+    import numpy as np
+
+    from pneumo_env.benchmark import family_names, in_split
+
+    scores = json.loads((ROOT / "agents/shipped" / name / shipping.SCORES).read_text())
+    assert scores["split"] == "TEST"
+    assert set(scores["per_family"]) == set(family_names())
+    assert len(scores["per_plant_set"]) == 8
+    assert all(in_split(f, s, "test") for f in family_names() for s in scores["seeds"])
+    rows_csv = ROOT / "docs" / "scoreboard" / "rows.csv"
+    if rows_csv.is_file():
+        with open(rows_csv, newline="") as fh:
+            mine = [r for r in csv.DictReader(fh) if r["policy"] == scores["evaluated_as"]]
+        assert len(mine) == scores["overall"]["episodes"] == 640
+        err = np.mean([float(r["mean_abs_error_pct"]) for r in mine])
+        assert scores["overall"]["mean_abs_error_pct"] == pytest.approx(err, abs=1e-4)
+
+
+def test_suite_scores_of_an_absent_policy_is_none():
+    row = {"policy": "pid", "reference": "sine", "plant_set": "nominal", "seed": "1000",
+           "mean_abs_error_pct": "1.0", "openings_per_min": "10"}  # fmt: skip
+    assert shipping.suite_scores([row], "agent:nobody", {}) is None
+    got = shipping.suite_scores([row, {**row, "seed": "1001", "openings_per_min": "20"}], "pid", {})
+    assert got["overall"] == {"mean_abs_error_pct": 1.0, "openings_per_min": 15.0, "episodes": 2}
