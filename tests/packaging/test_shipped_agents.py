@@ -113,9 +113,11 @@ def test_ship_is_one_command_and_keeps_the_version_of_an_unchanged_agent(tmp_pat
         pytest.skip("no runs/ folder")
     dest = tmp_path / "shipped"
     (dest / "stale_agent").mkdir(parents=True)
-    shipping.ship_set([run], dest, root=ROOT)
+    shipped = ROOT / "agents/shipped/v1_sac_scratch"
+    scores = {"v1_sac_scratch": json.loads((shipped / shipping.SCORES).read_text())}
+    shipping.ship_set([run], dest, root=ROOT, scores=scores)
     assert sorted(p.name for p in dest.iterdir()) == ["v1_sac_scratch"]  # exactly the set
-    for f in ("model.zip", "config.yaml", "golden.json"):
+    for f in ("model.zip", "config.yaml", "golden.json", shipping.SCORES):
         got = (dest / "v1_sac_scratch" / f).read_bytes()
         assert got == (ROOT / "agents/shipped/v1_sac_scratch" / f).read_bytes(), f
     manifests = [
@@ -125,7 +127,7 @@ def test_ship_is_one_command_and_keeps_the_version_of_an_unchanged_agent(tmp_pat
     for m in manifests:
         m.pop("command")
     assert manifests[0] == manifests[1]
-    shipping.ship_set([run], dest, root=ROOT)  # again: nothing changed, same version
+    shipping.ship_set([run], dest, root=ROOT, scores=scores)  # again: unchanged, same version
     assert json.loads((dest / "v1_sac_scratch" / catalog.MANIFEST).read_text())["version"] == 1
     other = tmp_path / "v1_sac_scratch"  # a retrained agent of that name: the version moves
     shutil.copytree(run, other)
