@@ -25,11 +25,18 @@ vented to x = 0): :func:`pneumo_env.feasibility.assess` finds them in closed for
 default) or keeps them ("report"). Either way :func:`episode_summary` carries the verdict.
 A redraw continues from the same generator, so a seed still fixes the episode, and it gives the
 same episode as without the check unless the first draw was infeasible.
+
+A :class:`RandomizationMixture` draws, per episode, one of several configs (plant sets) with
+given weights and then that config's plant: for training across the corners of the suite's
+plant sets (e.g. ``{"mixture": [{"plant_set": "default", "weight": 0.5},
+{"plant_set": "harsh", "weight": 0.5}]}``), where a single uniform box rarely draws all
+extremes at once.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import numbers
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -247,6 +254,109 @@ class RandomizationConfig:
         return dataclasses.replace(valve, **changes) if changes else valve
 
 
+@dataclass(frozen=True)
+class RandomizationMixture:
+    """Per episode: member ``k`` with probability ``weights[k] / sum(weights)``, then its draw.
+
+    Both from the env's generator (one ``rng.random()`` for the choice, then the member's
+    numbers), so a seed still fixes the episode."""
+
+    members: tuple[RandomizationConfig, ...]
+    weights: tuple[float, ...]
+    names: tuple[str, ...] = ()
+    """Optional label of each member (e.g. its plant-set name), for the records."""
+
+    def __post_init__(self) -> None:
+        owner = "RandomizationMixture"
+        members, weights = tuple(self.members), tuple(self.weights)
+        if not members:
+            raise ValueError(f"{owner}.members is empty: give at least one member")
+        if len(weights) != len(members):
+            raise ValueError(
+                f"{owner}.weights has {len(weights)} entries for {len(members)} members"
+            )
+        for k, m in enumerate(members):
+            if not isinstance(m, RandomizationConfig):
+                raise TypeError(f"{owner}.members[{k}]={m!r} is not a RandomizationConfig")
+        for k, w in enumerate(weights):
+            ok = isinstance(w, numbers.Real) and not isinstance(w, bool) and np.isfinite(w)
+            if not (ok and 0.0 < w <= 1e6):
+                raise ValueError(
+                    f"{owner}.weights[{k}]={w!r} is outside the allowed range (0, 1e6]"
+                )
+        names = tuple(self.names)
+        if names and len(names) != len(members):
+            raise ValueError(f"{owner}.names has {len(names)} entries for {len(members)} members")
+        object.__setattr__(self, "members", members)
+        object.__setattr__(self, "weights", tuple(float(w) for w in weights))
+        object.__setattr__(self, "names", names)
+
+    @property
+    def enabled(self) -> bool:
+        return any(m.enabled for m in self.members)
+
+    @property
+    def probabilities(self) -> np.ndarray:
+        w = np.asarray(self.weights)
+        return w / w.sum()
+
+    def choose(self, rng: np.random.Generator) -> int:
+        """The member of this episode (one uniform draw, inverted through the CDF)."""
+        cdf = np.cumsum(self.probabilities)
+        return int(min(np.searchsorted(cdf, rng.random(), side="right"), len(cdf) - 1))
+
+    def sample(
+        self, rng: np.random.Generator, base: PlantParams
+    ) -> tuple[PlantParams, float | None]:
+        """As :meth:`RandomizationConfig.sample`, from the chosen member."""
+        params, noise, _ = self.sample_with_feasibility(rng, base)
+        return params, noise
+
+    def sample_with_feasibility(
+        self, rng: np.random.Generator, base: PlantParams
+    ) -> tuple[PlantParams, float | None, Feasibility]:
+        """As :meth:`RandomizationConfig.sample_with_feasibility`, from the chosen member."""
+        return self.members[self.choose(rng)].sample_with_feasibility(rng, base)
+
+    @classmethod
+    def from_entries(cls, entries: Any) -> RandomizationMixture:
+        """From a list whose items are a plant-set name (weight 1) or a mapping with
+        ``plant_set`` (a name or YAML path) or ``randomization`` (a mapping of fields), and an
+        optional ``weight`` (default 1).
+
+        Raises:
+            ValueError: an empty list, an unknown key, both or neither of ``plant_set`` and
+                ``randomization``, or a weight out of range.
+        """
+        if not isinstance(entries, (list, tuple)) or not entries:
+            raise ValueError(f"randomization mixture={entries!r} must be a non-empty list")
+        members, weights, names = [], [], []
+        for k, item in enumerate(entries):
+            if isinstance(item, str):
+                item = {"plant_set": item}
+            if not isinstance(item, dict):
+                raise ValueError(f"randomization mixture[{k}]={item!r} must be a name or a mapping")
+            unknown = set(item) - {"plant_set", "randomization", "weight"}
+            if unknown:
+                raise ValueError(
+                    f"randomization mixture[{k}]: unknown key(s) {sorted(unknown)}; valid: "
+                    "['plant_set', 'randomization', 'weight']"
+                )
+            if ("plant_set" in item) == ("randomization" in item):
+                raise ValueError(
+                    f"randomization mixture[{k}] needs exactly one of 'plant_set' and "
+                    "'randomization'"
+                )
+            spec = item.get("plant_set", item.get("randomization"))
+            member = make_randomization(spec)
+            if isinstance(member, RandomizationMixture):
+                raise ValueError(f"randomization mixture[{k}] is itself a mixture")
+            members.append(member)
+            weights.append(item.get("weight", 1.0))
+            names.append(str(spec) if "plant_set" in item else f"member {k}")
+        return cls(tuple(members), tuple(weights), tuple(names))
+
+
 def episode_summary(
     params: PlantParams, sensor_noise_std: float, feasibility: Feasibility | None = None
 ) -> dict[str, Any]:
@@ -293,9 +403,11 @@ def __getattr__(name: str) -> Any:
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
-def make_randomization(spec: Any) -> RandomizationConfig:
+def make_randomization(spec: Any) -> RandomizationConfig | RandomizationMixture:
     """A config from None (off), a config, a mapping, a plant-set name
-    (:data:`pneumo_env.plant_sets.PLANT_SETS`, read from its YAML file) or a YAML path.
+    (:data:`pneumo_env.plant_sets.PLANT_SETS`, read from its YAML file) or a YAML path; a
+    mixture from a mixture or a mapping ``{"mixture": [...]}``
+    (:meth:`RandomizationMixture.from_entries`).
 
     Raises:
         ValueError: unknown name, unknown field or invalid range.
@@ -309,8 +421,13 @@ def make_randomization(spec: Any) -> RandomizationConfig:
 
     if spec is None:
         return RandomizationConfig()
-    if isinstance(spec, RandomizationConfig):
+    if isinstance(spec, (RandomizationConfig, RandomizationMixture)):
         return spec
+    if isinstance(spec, dict) and "mixture" in spec:
+        extra = set(spec) - {"mixture"}
+        if extra:
+            raise ValueError(f"randomization: a mixture takes no other key, got {sorted(extra)}")
+        return RandomizationMixture.from_entries(spec["mixture"])
     if isinstance(spec, dict):
         return RandomizationConfig.from_dict(spec)
     if isinstance(spec, str) and (spec in PLANT_SETS or spec in PLANT_SET_ALIASES):

@@ -130,7 +130,10 @@ class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
       version).
     * ``reference``: generator, name or mapping (:func:`~pneumo_env.references.make_reference`).
     * ``randomization``: :class:`~pneumo_env.randomization.RandomizationConfig`, mapping,
-      ``"none"``, ``"training"`` or YAML path (default off).
+      plant-set name, ``"none"``, ``"training"`` or YAML path (default off); or a mixture of
+      plant sets drawn per episode, ``{"mixture": [{"plant_set": "default", "weight": 0.5},
+      {"plant_set": "harsh", "weight": 0.5}]}``
+      (:class:`~pneumo_env.randomization.RandomizationMixture`).
     * ``episode_steps``: length of the generated reference [steps] (500; at most
       :data:`~pneumo_env.envs.options.MAX_EPISODE_STEPS`, 24 h).
     * ``initial_position``: (low, high) of the start position [fraction of stroke] ((0, 1)).

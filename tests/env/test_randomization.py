@@ -224,3 +224,48 @@ def test_env_report_marks_and_redraw_replaces(plant_set: PlantParams, config) ->
                 assert np.array_equal(obs_a, obs_b) and reward_a == reward_b
     if config is HARSH:
         assert marked > 0
+
+
+MIX = {"mixture": [{"plant_set": "nominal", "weight": 1}, {"plant_set": "harsh", "weight": 3}]}
+
+
+def test_a_mixture_draws_each_member_with_its_weight() -> None:
+    """nominal (weight 1) keeps the 20 °C coils, harsh (weight 3) draws 60-120 °C: over 800
+    episodes the nominal share is 1/4 within 4 binomial standard errors (±0.061)."""
+    env = gym.make("PneumoActuatorRandomized-v1", randomization=MIX)
+    hot = []
+    for seed in range(800):
+        _, info = env.reset(seed=seed)
+        t = info["episode_params"]["supply_coil_temperature_c"]
+        hot.append(t >= 60.0)
+        assert info["episode_params"]["feasible"]
+    share_nominal = 1.0 - np.mean(hot)
+    assert abs(share_nominal - 0.25) < 4 * np.sqrt(0.25 * 0.75 / 800)
+    env.close()
+
+
+def test_a_mixture_is_seeded() -> None:
+    m = make_randomization(MIX)
+    draws = [m.sample(np.random.default_rng(7), PlantParams()) for _ in range(2)]
+    assert draws[0][0] == draws[1][0] and draws[0][1] == draws[1][1]
+    assert m.enabled and m.names == ("nominal", "harsh")
+    np.testing.assert_allclose(m.probabilities, [0.25, 0.75])
+
+
+@pytest.mark.parametrize(
+    ("spec", "message"),
+    [
+        ({"mixture": []}, "non-empty list"),
+        ({"mixture": ["default"], "extra": 1}, "no other key"),
+        ({"mixture": [{"plant_set": "default", "weight": 0}]}, r"weights\[0\]=0"),
+        ({"mixture": [{"plant_set": "default", "weight": float("nan")}]}, "allowed range"),
+        ({"mixture": [{"plant_set": "default", "wieght": 1}]}, "unknown key"),
+        ({"mixture": [{"weight": 1}]}, "exactly one of"),
+        ({"mixture": [{"plant_set": "nope"}]}, "nope"),
+        ({"mixture": [{"randomization": {"friction_scale": [2.0, 1.0]}}]}, "friction_scale"),
+        ({"mixture": [{"randomization": {"mixture": ["default"]}}]}, "itself a mixture"),
+    ],
+)
+def test_a_bad_mixture_is_refused_by_name(spec, message) -> None:
+    with pytest.raises(ValueError, match=message):
+        make_randomization(spec)
