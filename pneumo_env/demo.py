@@ -176,8 +176,8 @@ COMPARISON_POLICIES = (
 
 
 DEMO_AGENTS = (
-    "v1_dagger_ppo", "v1_dagger_ppo_w1", "v1_residual_pid", "v1_residual_fuzzy",
-    "v1_ppo_scratch", "v1_sac_scratch",
+    "v1_dagger_ppo", "v1_dagger_ppo_w1", "v1_dagger_ppo_mix", "v1_residual_pid",
+    "v1_residual_fuzzy", "v1_ppo_scratch", "v1_sac_scratch",
 )  # fmt: skip
 """The shipped agents the demo compares (``agents/shipped/<name>/``, package data): DAgger
 from the lookahead oracle fine-tuned by PPO (opening weight 0.5 and 1), residual PPO on PID

@@ -5,6 +5,7 @@ A new scoreboard run that changes a number fails here until the README says the 
 from __future__ import annotations
 
 import csv
+import json
 import re
 from collections import defaultdict
 from pathlib import Path
@@ -35,11 +36,17 @@ def _means(key: tuple[str, ...]) -> dict[tuple, tuple[float, float]]:
 
 
 def _policy(cell: str) -> str:
+    """The scoreboard's name of a README cell: a controller, or a shipped agent, named in the
+    scoreboard as it was evaluated (``suite_scores.json``: by name or by its run folder)."""
     cell = cell.strip()
     m = re.match(r"agent `([^`]+)`", cell)
-    if m:
-        return f"agent:{m.group(1)}"
-    return f"agent:{cell}" if cell.startswith("v1_") else cell
+    name = m.group(1) if m else cell
+    if not (m or name.startswith("v1_")):
+        return cell
+    scores = ROOT / "agents" / "shipped" / name / "suite_scores.json"
+    if scores.is_file():
+        return json.loads(scores.read_text())["evaluated_as"]
+    return f"agent:{name}"
 
 
 def test_suite_means_table_matches_the_scoreboard() -> None:
