@@ -33,9 +33,9 @@ GOLDEN_SEED = 0
 GOLDEN_STEPS = 400
 """PWM periods (8 s) of the golden evaluation."""
 EXTRA_FILES = ("learning_curve.csv", "final_eval.json")
+"""Training records copied beside the model when present (for ``agents.evaluate``'s curves)."""
 SCORES = "suite_scores.json"
 """The agent's scores on the benchmark suite's TEST split, from the committed scoreboard."""
-"""Training records copied beside the model when present (for ``agents.evaluate``'s curves)."""
 
 
 def freeze_config(cfg: dict[str, Any]) -> dict[str, Any]:

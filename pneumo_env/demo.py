@@ -180,7 +180,8 @@ DEMO_AGENTS = (
     "v1_residual_fuzzy", "v1_ppo_scratch", "v1_sac_scratch",
 )  # fmt: skip
 """The shipped agents the demo compares (``agents/shipped/<name>/``, package data): DAgger
-from the lookahead oracle fine-tuned by PPO (opening weight 0.5 and 1), residual PPO on PID
+from the lookahead oracle fine-tuned by PPO (opening weight 0.5 and 1, and 0.5 trained on a
+default + harsh plant-set mixture), residual PPO on PID
 and on fuzzy-I, PPO and SAC from scratch, all trained on plant v1 and the suite's TRAIN split
 (docs/agents.md). A missing one is an error. ``python scripts/ship_agents.py``
 rebuilds them from ``runs/``."""

@@ -301,9 +301,8 @@ class RandomizationMixture:
         return w / w.sum()
 
     def choose(self, rng: np.random.Generator) -> int:
-        """The member of this episode (one uniform draw, inverted through the CDF)."""
-        cdf = np.cumsum(self.probabilities)
-        return int(min(np.searchsorted(cdf, rng.random(), side="right"), len(cdf) - 1))
+        """The member of this episode (one uniform draw from ``rng``)."""
+        return int(rng.choice(len(self.members), p=self.probabilities))
 
     def sample(
         self, rng: np.random.Generator, base: PlantParams

@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-LEARNED = ("agent:", "table:")
+from pneumo_env.evaluation.scoreboard import LEARNED_PREFIXES as LEARNED
 
 
 def main() -> None:

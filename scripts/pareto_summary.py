@@ -12,6 +12,8 @@ import csv
 
 import numpy as np
 
+from pneumo_env.evaluation.scoreboard import default_comparison
+
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -38,9 +40,7 @@ def main() -> None:
     for r in rows:
         key = (r["reference"], r["plant_set"], r["seed"])
         by[key][r["policy"]] = (float(r["mean_abs_error_pct"]), float(r["openings_per_min"]))
-    learned = ("agent:", "table:")  # trained agents and tables distilled from them
-    agents = [p for p in policies if p.startswith(learned)]
-    classic = [p for p in policies if not p.startswith(learned)]
+    agents, classic = default_comparison(policies)
     print()
     print("| agent | " + " | ".join(f"better on both than {c}" for c in classic) + " |")
     print("|---|" + "---|" * len(classic))

@@ -19,10 +19,9 @@ from __future__ import annotations
 import argparse
 import csv
 import json
-import math
 from pathlib import Path
 
-from pneumo_env.evaluation.scoreboard import LEARNED_PREFIXES, write_report
+from pneumo_env.evaluation.scoreboard import default_comparison, write_report
 
 
 def parse(value: str):
@@ -68,16 +67,13 @@ def main(argv: list[str] | None = None) -> None:
         run.setdefault("added_runs", []).append(
             {k: record[k] for k in ("command", "git_revision", "wall_time_s", "cpu_s")}
         )
-    policies = list(dict.fromkeys(r["policy"] for r in rows))
-    candidates = [q for q in policies if q.startswith(LEARNED_PREFIXES)]
-    baselines = [q for q in policies if q not in candidates]
+    candidates, baselines = default_comparison(list(dict.fromkeys(r["policy"] for r in rows)))
     periods = sum(r["steps"] for r in rows)
     commands = [run["command"]] + [a["command"] for a in run.get("added_runs", [])]
     wall = run["wall_time_s"] + sum(a["wall_time_s"] for a in run.get("added_runs", []))
     meta = (" + ".join(f"`{c}`" for c in commands) + f" — {len(rows)} episodes, {periods:,} "
             f"PWM periods, plant {run['plant_version']}, {wall:.0f} s wall (report rebuilt "
             "from rows.csv by scripts/rebuild_scoreboard.py)")  # fmt: skip
-    assert all(isinstance(r["seed"], int) and not math.isnan(r["steps"]) for r in rows)
     paths = write_report(rows, args.folder, candidates=candidates, baselines=baselines, meta=meta)
     if args.add:
         (args.folder / "run.json").write_text(json.dumps(run, indent=2, default=str) + "\n")

@@ -144,7 +144,7 @@ def _describe(policies: list[str]) -> dict[str, Any]:
 @cli_main("pneumo-env evaluate")
 def main(argv: list[str] | None = None) -> int:
     from pneumo_env.benchmark import split_of
-    from pneumo_env.evaluation.scoreboard import LEARNED_PREFIXES, write_report
+    from pneumo_env.evaluation.scoreboard import default_comparison, write_report
     from pneumo_env.evaluation.suite import Job, run_jobs, suite_jobs
     from pneumo_env.params import PLANT_VERSIONS
 
@@ -183,8 +183,8 @@ def main(argv: list[str] | None = None) -> int:
             rows = run_jobs_ray(jobs, address=args.ray_address, progress=progress)
         else:
             rows = run_jobs(jobs, workers=args.workers, progress=progress)
-    agents = [p for p in args.policies if p.startswith(LEARNED_PREFIXES)]
-    candidates = args.candidates if args.candidates is not None else agents
+    learned, _ = default_comparison(args.policies)
+    candidates = args.candidates if args.candidates is not None else learned
     baselines = args.baselines if args.baselines is not None else [
         p for p in args.policies if p not in candidates
     ]  # fmt: skip

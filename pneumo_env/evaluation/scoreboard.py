@@ -151,6 +151,13 @@ LEARNED_PREFIXES = ("agent:", "table:")
 """Policy names of trained agents and of tables distilled from them; the rest are controllers."""
 
 
+def default_comparison(policies: Sequence[str]) -> tuple[list[str], list[str]]:
+    """The default paired comparison: (candidates, baselines) = (the learned policies, the
+    rest), each in the given order."""
+    candidates = [p for p in policies if p.startswith(LEARNED_PREFIXES)]
+    return candidates, [p for p in policies if p not in candidates]
+
+
 def plot_pareto(summary: Sequence[dict[str, Any]], reference: str, path: Path) -> Path:
     """The Pareto chart of ``reference`` as PNG.
 
