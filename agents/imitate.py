@@ -49,7 +49,10 @@ from pneumo_env.cliutil import ArgumentParser, cli_main, user_input
 from pneumo_env.files import ensure_writable_dir, write_text
 from pneumo_env.loading import from_mapping, read_mapping
 from pneumo_env.provenance import git_revision, package_version
-from pneumo_env.validation import check_bool, check_int, check_range, check_str
+from pneumo_env.validation import check_bool, check_choice, check_int, check_range, check_str
+
+LOSSES = ("mse", "l1")
+"""Regression losses of :attr:`ImitationConfig.loss`."""
 
 
 @dataclass
@@ -79,6 +82,11 @@ class ImitationConfig:
     batch_size: int = 512
     learning_rate: float = 1e-3
     """Adam step size of the regression."""
+    loss: str = "mse"
+    """Regression loss of the student: ``"mse"`` fits the conditional mean of the oracle's
+    duty, ``"l1"`` its conditional median. Where the history cannot tell whether the oracle
+    fires a pulse (its actions are mostly exact zeros and pulses of 0.2-1 duty), the mean is
+    a sub-threshold duty that moves no valve; the median is the more likely of the two."""
     value_warmup_steps: int = 0
     """After the last iteration: env steps per env of the student alone whose discounted
     returns (``gamma``) the PPO critic is regressed onto, so that RL fine-tuning
@@ -102,6 +110,7 @@ class ImitationConfig:
         check_range(o, "beta_decay", self.beta_decay, 0.0, 1.0)
         check_range(o, "learning_rate", self.learning_rate, 0.0, 1.0, lo_open=True)
         check_bool(o, "progress", self.progress)
+        check_choice(o, "loss", self.loss, LOSSES)
         for name in ("name", "env_id", "out_dir"):
             check_str(o, name, getattr(self, name))
 
@@ -202,11 +211,13 @@ def collect(venv, expert, student, obs, info, beta, rng, steps):
     return (*flat, obs, info, (student_err, student_open, student_steps))
 
 
-def regress(params, predict, x, y, cfg, rng) -> float:
-    """``cfg.epochs`` passes of minibatch MSE regression of ``predict(x)`` onto ``y`` (both
-    (n, 1) tensors), Adam on ``params``; returns the last epoch's mean loss."""
+def regress(params, predict, x, y, cfg, rng, loss_name="mse") -> float:
+    """``cfg.epochs`` passes of minibatch regression (``loss_name``: ``"mse"`` or ``"l1"``)
+    of ``predict(x)`` onto ``y`` (both (n, 1) tensors), Adam on ``params``; returns the last
+    epoch's mean loss."""
     import torch
 
+    loss_fn = {"mse": torch.nn.functional.mse_loss, "l1": torch.nn.functional.l1_loss}[loss_name]
     opt = torch.optim.Adam(params, lr=cfg.learning_rate)
     loss_sum = 0.0
     for _ in range(cfg.epochs):
@@ -214,7 +225,7 @@ def regress(params, predict, x, y, cfg, rng) -> float:
         loss_sum, batches = 0.0, 0
         for i in range(0, len(y), cfg.batch_size):
             idx = order[i : i + cfg.batch_size]
-            loss = torch.nn.functional.mse_loss(predict(x[idx]), y[idx])
+            loss = loss_fn(predict(x[idx]), y[idx])
             opt.zero_grad()
             loss.backward()
             opt.step()
@@ -224,7 +235,7 @@ def regress(params, predict, x, y, cfg, rng) -> float:
 
 
 def fit(policy, xs, ys, cfg, rng) -> float:
-    """Regress the actor's Gaussian mean onto the expert's actions ``ys``."""
+    """Regress the actor's Gaussian mean onto the expert's actions ``ys`` (``cfg.loss``)."""
     import torch
 
     params = list(policy.mlp_extractor.policy_net.parameters()) + list(
@@ -232,7 +243,7 @@ def fit(policy, xs, ys, cfg, rng) -> float:
     )
     return regress(
         params, lambda x: policy.get_distribution(x).distribution.mean,
-        torch.as_tensor(xs), torch.as_tensor(ys)[:, None], cfg, rng,
+        torch.as_tensor(xs), torch.as_tensor(ys)[:, None], cfg, rng, cfg.loss,
     )  # fmt: skip
 
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import yaml
 
-from agents.imitate import ImitationConfig, imitate
+from agents.imitate import ImitationConfig, imitate, regress
 
 
 def _config(tmp_path, name: str, **fields) -> ImitationConfig:
@@ -93,7 +93,29 @@ def test_dagger_output_fine_tunes_with_ppo(tmp_path):
     assert _rollout(tuned).shape == (40, 1)
 
 
+def test_l1_fits_the_median_where_mse_fits_the_mean(tmp_path):
+    """On an ambiguous state the oracle fires a 0.8-duty pulse 30 % of the time and holds 0
+    otherwise (its labels are mostly exact zeros and pulses): the MSE student learns the mean,
+    0.24 (below the valves' 0.195-0.305 opening duties, so it moves nothing), the L1 student
+    the median, 0. Tolerance 0.02 duty after 200 epochs of Adam from 0.5."""
+    import torch
+
+    rng = np.random.default_rng(0)
+    x = torch.ones((1000, 1))
+    y = torch.as_tensor(np.where(rng.random(1000) < 0.3, 0.8, 0.0), dtype=torch.float32)[:, None]
+    cfg = _config(tmp_path, "x", epochs=200, batch_size=1000, learning_rate=0.02)
+    fitted = {}
+    for loss in ("mse", "l1"):
+        w = torch.nn.Parameter(torch.full((1,), 0.5))
+        regress([w], lambda xb, w=w: xb * w, x, y, cfg, np.random.default_rng(1), loss)
+        fitted[loss] = float(w.detach())
+    assert fitted["mse"] == pytest.approx(float(y.mean()), abs=0.02)
+    assert fitted["l1"] == pytest.approx(0.0, abs=0.02)
+
+
 def test_config_rejects_bad_fields(tmp_path):
+    with pytest.raises(ValueError, match=r"loss='huber' must be one of \['l1', 'mse'\]"):
+        _config(tmp_path, "x", loss="huber")
     with pytest.raises(ValueError, match=r"beta_decay=1\.5"):
         _config(tmp_path, "x", beta_decay=1.5)
     with pytest.raises(ValueError, match="iterations"):
