@@ -36,6 +36,11 @@ def main() -> None:
     controllers = list(
         dict.fromkeys(r["policy"] for r in rows if not r["policy"].startswith(LEARNED))
     )
+    learned = sorted({r["policy"] for r in rows if r["policy"].startswith(LEARNED)})
+    for agent in args.agent:
+        if agent not in learned:
+            p.error(f"--agent {agent!r} is not in {args.folder / 'rows.csv'}; "
+                    f"its agents: {learned}")
     for agent in args.agent:
         print(f"\n### {agent}\n")
         head = "| controller | cells | better on both | worse: error | worse: openings |"

@@ -64,3 +64,20 @@ def test_static_mask_counts_samples_since_the_last_change() -> None:
     r = np.array([0.2, 0.2, 0.2, 0.5, 0.5, 0.5, 0.5, 0.1])
     mask = _script("dead_band").static_mask(r, 2)
     assert mask.tolist() == [False, False, True, False, False, True, True, False]
+
+
+def test_goal_check_names_an_agent_missing_from_the_rows(monkeypatch, capsys) -> None:
+    """An agent spelled otherwise than in rows.csv (a shipped name where the scoreboard has its
+    run folder) is an error naming it and the agents there, not an empty table."""
+    board = Path(__file__).resolve().parents[2] / "docs" / "scoreboard"
+    goal_check = _script("goal_check")
+    monkeypatch.setattr("sys.argv", ["goal_check.py", str(board), "--agent", "agent:nope"])
+    with pytest.raises(SystemExit) as exc:
+        goal_check.main()
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert "'agent:nope' is not in" in err and "agent:v1_dagger_ppo" in err
+    monkeypatch.setattr("sys.argv", ["goal_check.py", str(board), "--agent", "agent:v1_dagger_ppo"])
+    goal_check.main()
+    table = capsys.readouterr().out
+    assert "| pid | 64 |" in table and "| resistance_feedforward | 64 |" in table
