@@ -39,8 +39,9 @@ def main() -> None:
     learned = sorted({r["policy"] for r in rows if r["policy"].startswith(LEARNED)})
     for agent in args.agent:
         if agent not in learned:
-            p.error(f"--agent {agent!r} is not in {args.folder / 'rows.csv'}; "
-                    f"its agents: {learned}")
+            p.error(
+                f"--agent {agent!r} is not in {args.folder / 'rows.csv'}; its agents: {learned}"
+            )
     for agent in args.agent:
         print(f"\n### {agent}\n")
         head = "| controller | cells | better on both | worse: error | worse: openings |"
