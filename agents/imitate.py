@@ -51,8 +51,8 @@ from pneumo_env.loading import from_mapping, read_mapping
 from pneumo_env.provenance import git_revision, package_version
 from pneumo_env.validation import check_bool, check_choice, check_int, check_range, check_str
 
-LOSSES = ("mse", "l1")
-"""Regression losses of :attr:`ImitationConfig.loss`."""
+LOSSES = {"mse": "mse_loss", "l1": "l1_loss"}
+"""Regression losses of :attr:`ImitationConfig.loss`: name -> ``torch.nn.functional`` loss."""
 
 
 @dataclass
@@ -217,7 +217,7 @@ def regress(params, predict, x, y, cfg, rng, loss_name="mse") -> float:
     epoch's mean loss."""
     import torch
 
-    loss_fn = {"mse": torch.nn.functional.mse_loss, "l1": torch.nn.functional.l1_loss}[loss_name]
+    loss_fn = getattr(torch.nn.functional, LOSSES[loss_name])
     opt = torch.optim.Adam(params, lr=cfg.learning_rate)
     loss_sum = 0.0
     for _ in range(cfg.epochs):
