@@ -86,6 +86,11 @@ class MLPActor:
     input_mask: np.ndarray | None = None
     """Asymmetric actor-critic: 1 for the entries the actor reads, 0 for the privileged ones
     (applied after the normalisation, as inside the policy). None: every entry."""
+    feature_differences: np.ndarray | None = None
+    """Magnified-error features (:class:`agents.features.ErrorFeatures`): (m, d) float32 D
+    with entries in {−1, 0, 1}; the MLP reads ``[z, tanh(g ⊙ (D·z))]``. None: ``z`` alone."""
+    feature_gains: np.ndarray | None = None
+    """(m,) float32 gains g of the features."""
     obs_mean: np.ndarray | None = None
     """VecNormalize running mean (None: no normalisation)."""
     obs_var: np.ndarray | None = None
@@ -106,6 +111,9 @@ class MLPActor:
     def forward(self, obs: np.ndarray) -> np.ndarray:
         """(n, action_dim) float32 deterministic actions of (n, obs_dim) observations."""
         x = np.ascontiguousarray(self.normalize(np.asarray(obs, dtype=np.float64)), np.float32)
+        if self.feature_differences is not None:
+            f = np.tanh(self.feature_gains * (x @ self.feature_differences.T))
+            x = np.ascontiguousarray(np.concatenate([x, f], axis=1), np.float32)
         out = np.empty((x.shape[0], int(self.shapes[-1, 0])), np.float32)
         mlp_forward(x, self.flat, self.shapes, self.activation, out)
         if self.squash:
@@ -174,7 +182,21 @@ def actor_from_sb3(model: Any, vecnormalize: Any = None) -> MLPActor:
         var = np.asarray(vecnormalize.obs_rms.var, np.float64)
         clip, eps = float(vecnormalize.clip_obs), float(vecnormalize.epsilon)
     mask = getattr(policy, "actor_mask", None)
+    extractor = getattr(policy, "pi_features_extractor", None) or getattr(
+        policy, "features_extractor", None
+    )
+    diffs = gains = None
+    if hasattr(extractor, "differences"):  # agents.features.ErrorFeatures
+        diffs = extractor.differences.detach().cpu().numpy().astype(np.float32)
+        gains = extractor.gains.detach().cpu().numpy().astype(np.float32)
+    elif extractor is not None and type(extractor).__name__ not in (
+        "FlattenExtractor",
+        "MaskedFlatten",
+    ):
+        raise ValueError(f"cannot export the features extractor {type(extractor).__name__}")
     return MLPActor(
+        feature_differences=diffs,
+        feature_gains=gains,
         input_mask=None if mask is None else np.asarray(mask, np.float64),
         flat=np.concatenate(parts).astype(np.float32),
         shapes=np.array(shapes, dtype=np.int64),
@@ -209,9 +231,11 @@ def with_exported_actor(policy: Any) -> Any:
 def to_onnx(actor: MLPActor, path: Any, opset: int = 17) -> Any:
     """Write ``actor`` as an ONNX graph: observation (n, d) float32 -> action (n, a) float32.
 
-    The graph is the actor exactly: the VecNormalize transform (if any), ``Gemm`` layers with
-    ``Tanh``/``Relu`` between them, and the output ``Clip`` (PPO) or ``Tanh`` rescaled to the
-    action bounds (SAC). Built from the arrays with ``onnx.helper`` (no torch export).
+    The graph is the actor exactly: the VecNormalize transform (if any), the input mask and the
+    magnified-error features (if any: ``MatMul``, ``Mul``, ``Tanh``, ``Concat``), ``Gemm``
+    layers with ``Tanh``/``Relu`` between them, and the output ``Clip`` (PPO) or ``Tanh``
+    rescaled to the action bounds (SAC). Built from the arrays with ``onnx.helper`` (no torch
+    export).
 
     Returns:
         The path written.
@@ -220,7 +244,8 @@ def to_onnx(actor: MLPActor, path: Any, opset: int = 17) -> Any:
     from onnx import TensorProto, helper, numpy_helper
 
     nodes, inits = [], []
-    d_in = int(actor.shapes[0, 1])
+    m = 0 if actor.feature_gains is None else int(actor.feature_gains.size)
+    d_in = int(actor.shapes[0, 1]) - m
     d_out = int(actor.shapes[-1, 0])
     x = "observation"
     if actor.obs_mean is not None:
@@ -241,6 +266,18 @@ def to_onnx(actor: MLPActor, path: Any, opset: int = 17) -> Any:
         inits.append(numpy_helper.from_array(actor.input_mask.astype(np.float32), "input_mask"))
         nodes.append(helper.make_node("Mul", [x, "input_mask"], ["obs_masked"]))
         x = "obs_masked"
+    if actor.feature_differences is not None:  # [z, tanh(g * (z @ D^T))]
+        inits += [
+            numpy_helper.from_array(actor.feature_differences.T.copy(), "feature_dt"),
+            numpy_helper.from_array(actor.feature_gains, "feature_gains"),
+        ]
+        nodes += [
+            helper.make_node("MatMul", [x, "feature_dt"], ["feature_diff"]),
+            helper.make_node("Mul", ["feature_diff", "feature_gains"], ["feature_scaled"]),
+            helper.make_node("Tanh", ["feature_scaled"], ["features"]),
+            helper.make_node("Concat", [x, "features"], ["obs_features"], axis=1),
+        ]
+        x = "obs_features"
     offset = 0
     n_layers = actor.shapes.shape[0]
     for k in range(n_layers):

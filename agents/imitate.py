@@ -95,6 +95,10 @@ class ImitationConfig:
     """Discount of the warm-up returns (use the fine-tuning run's ``gamma``)."""
     policy_kwargs: dict[str, Any] = field(default_factory=dict)
     """``policy_kwargs`` of the SB3 PPO policy (``net_arch``, ``log_std_init``, ...)."""
+    features: dict[str, Any] | None = None
+    """Magnified-error inputs in front of the student's MLP (:class:`agents.features.
+    FeatureConfig` fields, e.g. ``{error_gain: 100}``); they are part of the saved network,
+    so PPO fine-tuning from it (``init_from``) keeps them. None: the raw observation."""
     out_dir: str = "runs"
     """Parent folder of the run folder."""
     progress: bool = True
@@ -111,6 +115,10 @@ class ImitationConfig:
         check_range(o, "learning_rate", self.learning_rate, 0.0, 1.0, lo_open=True)
         check_bool(o, "progress", self.progress)
         check_choice(o, "loss", self.loss, LOSSES)
+        if self.features is not None:
+            from agents.features import FeatureConfig
+
+            FeatureConfig.from_dict(self.features)  # validates
         for name in ("name", "env_id", "out_dir"):
             check_str(o, name, getattr(self, name))
 
@@ -154,7 +162,12 @@ def make_student(cfg: ImitationConfig) -> Any:
     from stable_baselines3 import PPO
 
     env = gym.make(cfg.env_id, **cfg.env_kwargs)
-    return PPO("MlpPolicy", env, seed=cfg.seed, device="cpu", policy_kwargs=cfg.policy_kwargs)
+    kwargs = dict(cfg.policy_kwargs)
+    if cfg.features is not None:
+        from agents.features import features_policy_kwargs
+
+        kwargs.update(features_policy_kwargs(cfg.features, cfg.env_kwargs))
+    return PPO("MlpPolicy", env, seed=cfg.seed, device="cpu", policy_kwargs=kwargs)
 
 
 def student_actions(policy: Any, obs: np.ndarray) -> np.ndarray:

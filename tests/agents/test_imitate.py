@@ -124,3 +124,18 @@ def test_config_rejects_bad_fields(tmp_path):
     bad.write_text("name: x\nbogus: 1\n")
     with pytest.raises(ValueError, match="bogus"):
         ImitationConfig.from_yaml(bad)
+
+
+def test_student_with_features_is_built_and_config_checks_them(tmp_path):
+    """``features`` puts agents.features.ErrorFeatures in front of the student's MLP (history
+    2: 3 errors and 2 differences appended); a bad gain is an error naming the field."""
+    from agents.features import ErrorFeatures
+    from agents.imitate import make_student
+
+    cfg = _config(tmp_path, "f", features={"error_gain": 100.0})
+    student = make_student(cfg)
+    ext = student.policy.features_extractor
+    assert isinstance(ext, ErrorFeatures)
+    assert ext.features_dim == student.observation_space.shape[0] + 5
+    with pytest.raises(ValueError, match=r"FeatureConfig\.error_gain"):
+        _config(tmp_path, "x", features={"error_gain": -1.0})
