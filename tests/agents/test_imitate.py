@@ -139,3 +139,33 @@ def test_student_with_features_is_built_and_config_checks_them(tmp_path):
     assert ext.features_dim == student.observation_space.shape[0] + 5
     with pytest.raises(ValueError, match=r"FeatureConfig\.error_gain"):
         _config(tmp_path, "x", features={"error_gain": -1.0})
+
+
+@pytest.mark.slow
+def test_dagger_with_features_saves_loads_and_exports_its_actions(tmp_path):
+    """A short DAgger run with magnified-error inputs saves an agent the standard loader reads
+    (the extractor comes back from model.zip), loading twice gives the same actions, and the
+    exported torch-free actor (what the evaluation harness runs) reproduces SB3's actions on
+    the rollout's observations to 1e-5."""
+    import gymnasium as gym
+
+    from agents.export import actor_from_sb3
+    from agents.features import ErrorFeatures
+    from agents.policy import load_agent
+
+    run = imitate(_config(tmp_path, "feat", iterations=1, features={"error_gain": 100.0}))
+    a, b = _rollout(run), _rollout(run)
+    np.testing.assert_array_equal(a, b)
+    policy = load_agent(str(run))
+    assert isinstance(policy.model.policy.features_extractor, ErrorFeatures)
+    env = gym.make("PneumoActuatorRandomized-v1", episode_steps=60, max_episode_steps=60,
+                   **policy.env_kwargs)  # fmt: skip
+    obs, _ = env.reset(seed=5)
+    seen = []
+    for _ in range(40):
+        seen.append(obs)
+        act, _ = policy.model.predict(obs, deterministic=True)
+        obs, *_ = env.step(act)
+    seen = np.array(seen)
+    want = policy.model.predict(seen, deterministic=True)[0]
+    np.testing.assert_allclose(actor_from_sb3(policy.model).predict(seen)[0], want, atol=1e-5)
