@@ -182,11 +182,13 @@ def actor_from_sb3(model: Any, vecnormalize: Any = None) -> MLPActor:
         var = np.asarray(vecnormalize.obs_rms.var, np.float64)
         clip, eps = float(vecnormalize.clip_obs), float(vecnormalize.epsilon)
     mask = getattr(policy, "actor_mask", None)
+    from agents.features import ErrorFeatures
+
     extractor = getattr(policy, "pi_features_extractor", None) or getattr(
         policy, "features_extractor", None
     )
     diffs = gains = None
-    if hasattr(extractor, "differences"):  # agents.features.ErrorFeatures
+    if isinstance(extractor, ErrorFeatures):
         diffs = extractor.differences.detach().cpu().numpy().astype(np.float32)
         gains = extractor.gains.detach().cpu().numpy().astype(np.float32)
     elif extractor is not None and type(extractor).__name__ not in (
