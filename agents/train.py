@@ -99,7 +99,10 @@ class TrainConfig:
     checkpoint_every: int = 50_000
     """Save a checkpoint every this many environment steps (0: never)."""
     algo_kwargs: dict[str, Any] = field(default_factory=dict)
-    """Hyperparameters passed to the SB3 algorithm (learning_rate, n_steps, gamma, ...)."""
+    """Hyperparameters passed to the SB3 algorithm (learning_rate, n_steps, gamma, ...).
+    ``learning_rate`` may be a number or ``{linear: [start, end]}``: SB3's step size moved
+    linearly from ``start`` at the first update to ``end`` at ``total_timesteps``
+    (:class:`LinearSchedule`)."""
     policy_kwargs: dict[str, Any] = field(default_factory=dict)
     """``policy_kwargs`` of the SB3 policy (e.g. ``net_arch``)."""
     out_dir: str = "runs"
@@ -145,6 +148,9 @@ class TrainConfig:
             raise UserError("TrainConfig.eval_seeds must not be empty")
         for i, seed in enumerate(self.eval_seeds):
             check_int(o, f"eval_seeds[{i}]", seed, 0)
+        lr = self.algo_kwargs.get("learning_rate") if isinstance(self.algo_kwargs, dict) else None
+        if isinstance(lr, dict):
+            LinearSchedule.from_config(lr)  # validates
         if self.residual is not None:
             from agents.residual import ResidualConfig
 
@@ -172,6 +178,47 @@ class TrainConfig:
         """
         data = apply_overrides(read_mapping(path, "TrainConfig"), overrides)
         return cls.from_dict(data)
+
+
+@dataclass(frozen=True)
+class LinearSchedule:
+    """SB3 schedule: ``start`` at progress_remaining 1 (the first update), ``end`` at 0."""
+
+    start: float
+    end: float
+
+    def __call__(self, progress_remaining: float) -> float:
+        return self.end + (self.start - self.end) * float(progress_remaining)
+
+    @classmethod
+    def from_config(cls, spec: Any) -> LinearSchedule:
+        """From ``{linear: [start, end]}``; 0 <= end <= start <= 1, start > 0.
+
+        Raises:
+            UserError: another form or a value out of range, naming the field.
+        """
+        field_name = "TrainConfig.algo_kwargs.learning_rate"
+        pair = spec.get("linear") if isinstance(spec, dict) and set(spec) == {"linear"} else None
+        if not (isinstance(pair, (list, tuple)) and len(pair) == 2):
+            raise UserError(f"{field_name}={spec!r} must be a number or {{linear: [start, end]}}")
+        start, end = pair
+        for name, v in (("start", start), ("end", end)):
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
+                raise UserError(f"{field_name}.linear {name}={v!r} must be a finite number")
+        if not (0.0 < start <= 1.0 and 0.0 <= end <= start):
+            raise UserError(
+                f"{field_name}.linear=[{start!r}, {end!r}] must have 0 < start <= 1 and "
+                "0 <= end <= start"
+            )
+        return cls(float(start), float(end))
+
+
+def sb3_algo_kwargs(cfg: TrainConfig) -> dict[str, Any]:
+    """``cfg.algo_kwargs`` as SB3 takes them (a ``learning_rate`` mapping as a schedule)."""
+    out = dict(cfg.algo_kwargs)
+    if isinstance(out.get("learning_rate"), dict):
+        out["learning_rate"] = LinearSchedule.from_config(out["learning_rate"])
+    return out
 
 
 def make_env(env_id: str, env_kwargs: dict[str, Any], residual: dict[str, Any] | None = None):
@@ -343,7 +390,7 @@ def train(cfg: TrainConfig) -> Path:
             device="cpu",
             seed=cfg.seed,
             tensorboard_log=str(run_dir / "tb"),
-            custom_objects=dict(cfg.algo_kwargs),
+            custom_objects=sb3_algo_kwargs(cfg),
         )
     else:
         model = None
@@ -355,7 +402,7 @@ def train(cfg: TrainConfig) -> Path:
         verbose=0,
         tensorboard_log=str(run_dir / "tb"),
         policy_kwargs=policy_kwargs or None,
-        **cfg.algo_kwargs,
+        **sb3_algo_kwargs(cfg),
     )
 
     # --- periodic held-out evaluation, best model and checkpoints

@@ -223,3 +223,37 @@ def test_recurrent_agent_runs_in_the_suite_with_its_lstm_state(tmp_path):
         assert a["seed"] == b["seed"]
         assert a["mean_abs_error_pct"] == pytest.approx(b["mean_abs_error_pct"], rel=1e-5)
         assert a["openings_total"] == b["openings_total"]
+
+
+def test_linear_learning_rate_schedule_is_checked_and_reaches_sb3(tmp_path):
+    """``learning_rate: {linear: [1e-3, 1e-4]}``: the schedule is 1e-3 at the first update
+    and 1e-4 at the end (to 1e-12); bad forms name the field; a short PPO run trains with it:
+    the saved model's schedule is the same, and the optimiser's last step size is the end
+    value (256 steps in 2 updates of 128: SB3 sets the step size after collecting a rollout,
+    so the last update runs at progress 0)."""
+    from stable_baselines3 import PPO
+
+    from agents.train import LinearSchedule
+    from pneumo_env.errors import UserError
+
+    sched = LinearSchedule.from_config({"linear": [1e-3, 1e-4]})
+    assert abs(sched(1.0) - 1e-3) < 1e-12 and abs(sched(0.0) - 1e-4) < 1e-12
+    assert abs(sched(0.5) - 5.5e-4) < 1e-12
+    for bad, match in (
+        ({"linear": [1e-3]}, r"learning_rate=.*must be a number or"),
+        ({"cosine": [1e-3, 0.0]}, r"learning_rate=.*must be a number or"),
+        ({"linear": [1e-4, 1e-3]}, r"0 <= end <= start"),
+        ({"linear": [0.0, 0.0]}, r"0 < start"),
+        ({"linear": [float("nan"), 0.0]}, r"start=nan must be a finite number"),
+    ):
+        with pytest.raises(UserError, match=match):
+            _method(tmp_path, "bad", algo_kwargs={"learning_rate": bad})
+    cfg = _method(
+        tmp_path, "lin", vec_env="native",
+        algo_kwargs={"n_steps": 64, "learning_rate": {"linear": [1e-3, 1e-4]}},
+    )  # fmt: skip
+    model = PPO.load(train(cfg) / "model.zip", device="cpu")
+    assert abs(model.lr_schedule(1.0) - 1e-3) < 1e-12
+    assert abs(model.lr_schedule(0.0) - 1e-4) < 1e-12
+    last = model.policy.optimizer.param_groups[0]["lr"]
+    assert abs(last - 1e-4) < 1e-12
