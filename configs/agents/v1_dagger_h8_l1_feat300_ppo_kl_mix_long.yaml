@@ -1,6 +1,6 @@
 # v1_dagger_h8_l1_feat300_ppo_kl_mix.yaml trained 4 M steps instead of 1.5 M: its learning curves
-# (5 held-out TRAIN-split episodes every 100 k steps) were still rising at 1.5 M. Same seeds, so a
-# run's first 1.5 M steps are those of the shorter run (constant step size).
+# (5 held-out TRAIN-split episodes every 100 k steps) were still rising at 1.5 M. Same seeds as
+# the shorter runs.
 # v1_dagger_h8_l1_feat_ppo_kl_mix.yaml from the gain-300 student (configs/agents/v1_dagger_h8_l1_feat300.yaml).
 # v1_dagger_h8_l1_ppo_kl_mix.yaml started from the L1 student with magnified-error inputs
 # (configs/agents/v1_dagger_h8_l1_feat.yaml, agents/features.py); everything else the same.
