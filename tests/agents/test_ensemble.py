@@ -1,5 +1,7 @@
 """Seed ensembles merged into one network (agents/ensemble.py)."""
 
+import json
+
 import gymnasium as gym
 import numpy as np
 import pytest
@@ -116,6 +118,21 @@ def test_written_ensemble_loads_as_an_agent_and_records_its_members(tmp_path):
     obs = _observations(500)
     want = np.clip(_means(models, obs)[0], -1.0, 1.0)
     np.testing.assert_allclose(policy.predict(obs)[0], want, atol=1e-5)
+
+
+def test_a_merged_ensemble_ships_and_replays_its_golden_record(tmp_path):
+    """agents.shipping ships a merged ensemble like any run folder: its frozen config keeps the
+    ensemble record, and a reload reproduces the golden evaluation exactly."""
+    from agents import shipping
+    from agents.policy import SB3Policy
+
+    runs = [_run_folder(tmp_path / f"m{k}", _member(6 + k)) for k in range(2)]
+    out = write_ensemble(runs, tmp_path / "ens")
+    shipped = shipping.ship(out, tmp_path / "shipped", name="ens2")
+    frozen = yaml.safe_load((shipped / "config.yaml").read_text())
+    assert len(frozen["ensemble"]["members"]) == 2
+    golden = json.loads((shipped / "golden.json").read_text())
+    shipping.compare_golden(SB3Policy(shipped), golden)
 
 
 def test_members_that_cannot_be_merged_are_errors_naming_the_difference(tmp_path):
