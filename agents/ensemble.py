@@ -18,8 +18,8 @@ spaces, features extractor (and its gains), activation and layer count. They are
 
 So the merged model is a plain SB3 PPO ``model.zip``: the loader, the exported numba actor,
 the ONNX export, shipping and further PPO fine-tuning treat it as any other agent. It costs
-k times the members' first-layer and k² times their other hidden layers' multiplications
-(most of them by zeros).
+k times one member's first-layer multiplications and k² times its later hidden layers' (k
+times what the k members need apart: the block-diagonal rest multiplies by zeros).
 
 The merged run folder holds ``model.zip``, ``config.yaml`` (member 0's config, with the
 merged ``net_arch`` and an ``ensemble`` entry naming every member and its SHA-256) and
