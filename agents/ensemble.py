@@ -74,15 +74,15 @@ def _merge_head(heads: list[torch.nn.Linear], target: torch.nn.Linear) -> None:
 
 
 def _signature(model: Any) -> dict[str, Any]:
-    """What must agree between members, as comparable plain data."""
+    """What must agree between members, as comparable plain data (the algorithm and policy
+    class are checked before; the features extractor is rebuilt from its kwargs, so equal
+    kwargs and buffers mean an equal extractor)."""
     p = model.policy
     pi_layers, pi_acts = _linears(p.mlp_extractor.policy_net)
     vf_layers, vf_acts = _linears(p.mlp_extractor.value_net)
     fx = p.features_extractor
     buffers = {n: b.detach().cpu().numpy().tolist() for n, b in fx.named_buffers()}
     return {
-        "algorithm": type(model).__name__,
-        "policy": type(p).__name__,
         "observation_space": repr(model.observation_space),
         "action_space": repr(model.action_space),
         "features_extractor": type(fx).__name__,
@@ -140,10 +140,6 @@ def merge_ppo(models: list[Any]) -> Any:
     _merge_head([m.policy.action_net for m in models], policy.action_net)
     _merge_head([m.policy.value_net for m in models], policy.value_net)
     policy.log_std.data.copy_(torch.stack([m.policy.log_std.detach() for m in models]).mean(0))
-    for name, buf in p0.features_extractor.named_buffers():  # same in every member (checked)
-        for fx in {id(e): e for e in (policy.features_extractor, policy.pi_features_extractor,
-                                      policy.vf_features_extractor)}.values():  # fmt: skip
-            getattr(fx, name).copy_(buf)
     merged.policy = policy.to(merged.device)
     merged.policy_kwargs = kwargs
     return merged
