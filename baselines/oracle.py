@@ -87,6 +87,10 @@ class OracleConfig:
     """Periods the candidate is held before coasting [-]."""
     opening_weight: float = 0.02
     """w_open: cost of one opening in (fraction of stroke × period) [-]."""
+    fine_band: tuple[float, ...] = ()
+    """``(lo, hi, step)``: also try ±lo, ±(lo + step), …, ±hi [-] (empty: off). The valves
+    open only above ≈ 0.2-0.3 duty, so where the piston's response is steepest the default
+    0.05 grid is coarse; ``(0.15, 0.40, 0.01)`` adds 40 candidates there."""
 
     def __post_init__(self) -> None:
         o = "OracleConfig"
@@ -97,6 +101,24 @@ class OracleConfig:
         check_field(o, "horizon", self.horizon, 1, 1000)
         check_field(o, "hold_periods", self.hold_periods, 1, self.horizon)
         check_field(o, "opening_weight", self.opening_weight, 0.0, 1e6)
+        if self.fine_band:
+            if len(self.fine_band) != 3:
+                raise ValueError(
+                    f"{o}.fine_band={self.fine_band!r} must be empty or (lo, hi, step)"
+                )
+            lo, hi, step = self.fine_band
+            check_field(o, "fine_band[0] (lo)", lo, 0.0, 1.0)
+            check_field(o, "fine_band[1] (hi)", hi, lo, 1.0)
+            check_field(o, "fine_band[2] (step)", step, 1e-3, 1.0)
+
+    def grid(self) -> np.ndarray:
+        """Every candidate duty: ``candidates`` and the ``fine_band``, each value once, sorted."""
+        values = set(np.round(self.candidates, 6).tolist())
+        if self.fine_band:
+            lo, hi, step = self.fine_band
+            band = lo + step * np.arange(int(np.floor((hi - lo) / step + 1e-9)) + 1)
+            values |= set(np.round(np.concatenate([band, -band]), 6).tolist())
+        return np.array(sorted(values), dtype=np.float64)
 
 
 class OracleController(ClassicController):
@@ -125,8 +147,9 @@ class OracleController(ClassicController):
         super().__init__(config or OracleConfig())
         self.parallel = bool(parallel)
         c = self.config
-        order = np.argsort(np.abs(np.array(c.candidates)), kind="stable")
-        self._candidates = np.array(c.candidates, dtype=np.float64)[order]
+        grid = np.array(c.candidates, dtype=np.float64) if not c.fine_band else c.grid()
+        order = np.argsort(np.abs(grid), kind="stable")
+        self._candidates = grid[order]
         self._default_params = params or PlantParams()
         self._states: np.ndarray | None = None
         """(n, N_STATE) true plant states from :meth:`observe`."""

@@ -13,7 +13,9 @@ Names:
   agent, evaluated through its exported actor (:mod:`agents.export`: batch-size independent
   and fast; equal to SB3's deterministic ``predict`` within 1e-5) — a RecurrentPPO agent
   through SB3's own batched ``predict``, which carries the LSTM state;
-* ``table:<file>`` — a distilled fixed-point lookup table (:mod:`agents.distill`).
+* ``table:<file>`` — a distilled fixed-point lookup table (:mod:`agents.distill`);
+* ``<controller>:<file>`` — a classic controller with the config in a YAML file instead of
+  its tuned one (e.g. ``oracle:configs/oracle/oracle_fine.yaml``).
 """
 
 from __future__ import annotations
@@ -45,9 +47,10 @@ def make_policy(spec: str) -> Any:
     from baselines import CONTROLLERS
     from baselines import make_policy as make_controller
 
-    if spec not in CONTROLLERS:
+    name, _, config_file = spec.partition(":")
+    if name not in CONTROLLERS or (spec != name and not config_file):
         raise ValueError(
-            f"unknown policy {spec!r}; valid: {sorted(CONTROLLERS)}, agent:<run folder> "
-            "or table:<file>"
+            f"unknown policy {spec!r}; valid: {sorted(CONTROLLERS)}, <controller>:<config "
+            "file>, agent:<run folder> or table:<file>"
         )
-    return make_controller(spec)
+    return make_controller(name, config_file or None)  # a bad file: a UserError naming it

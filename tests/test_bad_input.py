@@ -44,6 +44,7 @@ from pneumo_env.envs import PneumoActuatorEnv
 from pneumo_env.envs.vector import PneumoActuatorVectorEnv
 from pneumo_env.errors import UserError
 from pneumo_env.params import PlantParams
+from pneumo_env.policies import make_policy as resolve_policy
 from pneumo_env.randomization import RandomizationConfig
 from pneumo_env.reward import RewardWeights
 from pneumo_env.validation import check_bool, check_int, yaml_number
@@ -72,6 +73,7 @@ LOADERS: dict[str, Callable[[Path], Any]] = {
     "RandomizationConfig.from_yaml": RandomizationConfig.from_yaml,
     "TrainConfig.from_yaml": TrainConfig.from_yaml,
     "make_policy(pid, path)": lambda p: make_policy("pid", p),
+    "policies.make_policy(pid:path)": lambda p: resolve_policy(f"pid:{p}"),
 }
 
 
@@ -394,6 +396,11 @@ CLI_CASES = [
       "--steps", "500", "--seeds", "0", "--out", OUT], "hold_last"),
     ("evaluate seed -1", _pneumo, ["evaluate", "--seeds", "-1", "--out", OUT], "integer >= 0"),
     ("evaluate workers 0", _pneumo, ["evaluate", "--workers", "0", "--out", OUT], "integer >= 1"),
+    ("evaluate missing controller config", _pneumo,
+     ["evaluate", "--policies", "pid:{missing.yaml}", "--out", OUT], "No such file"),
+    ("evaluate config of another controller", _pneumo,
+     ["evaluate", "--policies", f"fuzzy_i:{ROOT / 'baselines/configs/pid.yaml'}", "--out", OUT],
+     "FuzzyConfig has no field"),
     ("evaluate missing agent", _pneumo,
      ["evaluate", "--policies", "agent:{missing.yaml}", "--out", OUT], "no trained model"),
     ("thesis unknown policy", _pneumo,

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import importlib.util
 import json
+import re
 from pathlib import Path
 
 import gymnasium as gym
@@ -292,3 +293,57 @@ def test_oracle_needs_observe_and_matching_rows() -> None:
 
     with pytest.raises(ValueError, match="3 entries for 2 plant states"):
         oracle.observe(TwoParams(), info)
+
+
+FINE = (0.15, 0.40, 0.01)
+
+
+def test_fine_band_adds_every_step_of_the_band_once_on_both_sides() -> None:
+    grid = OracleConfig(fine_band=FINE).grid()
+    band = np.round(np.arange(15, 41) / 100.0, 6)
+    assert np.all(np.isin(band, grid)) and np.all(np.isin(-band, grid))
+    assert np.all(np.isin(np.round(OracleConfig().candidates, 6), grid))  # the 0.05 grid stays
+    assert len(grid) == len(np.unique(grid)) == 41 + 2 * 20  # 26 per side, 6 already there
+    assert np.all(np.diff(grid) > 0)
+    assert np.array_equal(OracleConfig().grid(), np.sort(OracleConfig().candidates))
+
+
+@pytest.mark.parametrize(
+    ("band", "message"),
+    [
+        ((0.15, 0.40), "must be empty or (lo, hi, step)"),
+        ((0.3, 0.2, 0.01), "fine_band[1] (hi)=0.2 is outside the allowed range [0.3, 1]"),
+        ((-0.1, 0.2, 0.01), "fine_band[0] (lo)=-0.1 is outside"),
+        ((0.1, 0.2, 0.0), "fine_band[2] (step)=0.0 is outside"),
+        ((0.1, 0.2, float("nan")), "fine_band[2] (step)"),
+    ],
+)
+def test_bad_fine_band_is_an_error_naming_the_field(band: tuple, message: str) -> None:
+    with pytest.raises(ValueError, match=re.escape(message)):
+        OracleConfig(fine_band=band)
+
+
+def test_fine_band_oracle_is_the_oracle_on_the_explicit_grid() -> None:
+    """A fine band is only more candidates: the same duty every period as listing them
+    (so the exactness tests above, which take any candidate set, cover it), and on a
+    hold it does use duties between the 0.05 steps."""
+    fine = OracleConfig(fine_band=FINE, opening_weight=0.01)
+    listed = OracleConfig(candidates=tuple(fine.grid().tolist()), opening_weight=0.01)
+    env = gym.make_vec("PneumoActuatorRandomized-v1", num_envs=3, max_episode_steps=60)
+    a, b = OracleController(fine).bind(env), OracleController(listed).bind(env)
+    obs, info = env.reset(seed=11)
+    starts = np.ones(3, dtype=bool)
+    duties = []
+    for _ in range(60):
+        a.observe(env, info)
+        b.observe(env, info)
+        ua, _ = a.predict(obs, None, starts, True)
+        ub, _ = b.predict(obs, None, starts, True)
+        assert np.array_equal(ua, ub)
+        duties.append(ua[:, 0].astype(np.float64))
+        obs, _, _, _, info = env.step(ua)
+        starts[:] = False
+    env.close()
+    duties = np.abs(np.concatenate(duties))
+    off_grid = np.abs(duties * 20 - np.round(duties * 20)) > 1e-4
+    assert off_grid.any()  # a duty of the band that the 0.05 grid does not have
