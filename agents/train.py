@@ -31,7 +31,7 @@ from pneumo_env.errors import UserError
 from pneumo_env.files import atomic_path, ensure_writable_dir, savefig, write_text
 from pneumo_env.loading import from_mapping, read_mapping
 from pneumo_env.provenance import git_revision, package_version
-from pneumo_env.validation import check_bool, check_choice, check_int, check_str
+from pneumo_env.validation import check_bool, check_choice, check_int, check_range, check_str
 
 ALGOS = ("ppo", "sac", "recurrent_ppo")
 VEC_ENVS = ("dummy", "subproc", "native")
@@ -113,6 +113,11 @@ class TrainConfig:
     """Continue training this saved model (a ``model.zip`` of an earlier run with the same
     algorithm, observation and action spaces) instead of a fresh network; its
     ``total_timesteps`` more steps are counted from 0 in this run's learning curve."""
+    init_log_std: float | None = None
+    """With ``init_from`` (PPO): reset the loaded policy's state-independent log-std to this
+    value [log of duty] before training (None: keep the saved one). The noise PPO explores
+    with is the noise its objective averages over: near the valves' opening duties a wide
+    Gaussian makes the mean hedge away from them."""
     residual: dict[str, Any] | None = None
     """Residual RL (:mod:`agents.residual`): ``{"base": name, "scale": s}`` trains a correction
     on top of that controller, in training and in evaluation; None: the agent acts alone."""
@@ -142,6 +147,10 @@ class TrainConfig:
             check_str(o, "init_from", self.init_from)
             if not Path(self.init_from).is_file():
                 raise UserError(f"TrainConfig.init_from={self.init_from!r}: no such model file")
+        if self.init_log_std is not None:
+            if self.init_from is None or self.algo != "ppo":
+                raise UserError("TrainConfig.init_log_std needs init_from and algo='ppo'")
+            check_range(o, "init_log_std", self.init_log_std, -10.0, 2.0)
         if not self.name or "/" in self.name or self.name in (".", ".."):
             raise UserError(f"TrainConfig.name={self.name!r} must be a folder name (no '/')")
         if not self.eval_seeds:
@@ -392,6 +401,11 @@ def train(cfg: TrainConfig) -> Path:
             tensorboard_log=str(run_dir / "tb"),
             custom_objects=sb3_algo_kwargs(cfg),
         )
+        if cfg.init_log_std is not None:
+            import torch
+
+            with torch.no_grad():
+                model.policy.log_std.fill_(cfg.init_log_std)
     else:
         model = None
     model = model or algo_cls(

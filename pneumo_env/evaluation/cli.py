@@ -46,7 +46,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = ArgumentParser(prog="pneumo-env evaluate", description=__doc__.split("\n")[0])
     p.add_argument("--policies", nargs="+", default=list(CLASSIC),
-                   help="controller names, agent:NAME (shipped) or agent:PATH (run folder); "
+                   help="controller names, CONTROLLER:CONFIG.yaml, agent:NAME (shipped), "
+                   "agent:PATH (run folder) or table:FILE; "
                    f"default {list(CLASSIC)}")  # fmt: skip
     p.add_argument(
         "--reference",

@@ -1,5 +1,7 @@
 """Short training runs of each algorithm: they complete, save, load and reproduce."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -204,6 +206,30 @@ def test_init_from_continues_a_saved_model(tmp_path):
     assert np.max(np.abs(a - b)) < 0.5  # ... a small step away from it, not a fresh network
     with pytest.raises(ValueError, match="init_from"):
         _method(tmp_path, "bad", init_from=str(tmp_path / "missing.zip"))
+
+
+def test_init_log_std_resets_the_exploration_noise_of_a_loaded_model(tmp_path):
+    """With a zero step size nothing trains: the continued model has the first one's mean
+    actions and exactly the log-std it was given."""
+    from stable_baselines3 import PPO
+
+    first = train(_method(tmp_path, "first", policy_kwargs={"log_std_init": -1.0}))
+    again = train(_method(tmp_path, "again", init_from=str(first / "model.zip"),
+                          init_log_std=-3.0, algo_kwargs={"learning_rate": 0.0}))  # fmt: skip
+    a = PPO.load(first / "model.zip", device="cpu")
+    b = PPO.load(again / "model.zip", device="cpu")
+    assert abs(float(a.policy.log_std.detach()[0]) + 1.0) < 0.01  # trained a little
+    np.testing.assert_array_equal(b.policy.log_std.detach().numpy(), [-3.0])
+    obs = np.random.default_rng(1).uniform(-0.2, 1.0, (32, 4)).astype(np.float32)
+    np.testing.assert_array_equal(a.predict(obs, deterministic=True)[0],
+                                  b.predict(obs, deterministic=True)[0])  # fmt: skip
+    for fields, message in (
+        ({"init_log_std": -3.0}, "init_log_std needs init_from"),
+        ({"init_from": str(first / "model.zip"), "init_log_std": float("nan")}, "init_log_std=nan"),
+        ({"init_from": str(first / "model.zip"), "init_log_std": 5.0}, "[-10, 2]"),
+    ):
+        with pytest.raises(ValueError, match=re.escape(message)):
+            _method(tmp_path, "bad", **fields)
 
 
 @pytest.mark.slow
