@@ -39,6 +39,9 @@ SOURCES = {
     "v1_dagger_l1_ppo": "runs/v1_dagger_h8_l1_ppo_kl_mix__opening_weight=0.25_s200",
     "v1_dagger_feat_ppo": "runs/v1_dagger_h8_l1_feat_ppo_kl_mix__opening_weight=0.25_s100",
     "v1_dagger_feat300_ppo": "runs/v1_dagger_h8_l1_feat300_ppo_kl_mix__opening_weight=0.25_s200",
+    "v1_dagger_fine_ppo": (
+        "runs/v1_dagger_h8_l1_feat300_fine_ppo_kl_mix_std__opening_weight=0.25_s100"
+    ),
 }
 """The run folder each demo agent ships from (the opening-weight sweep's trials keep their
 names in runs/; chosen on validation seeds, docs/agents.md)."""
