@@ -31,8 +31,10 @@ beat the oracle on (4.1)/(4.2):
   pulses, or a pulse whose benefit shows after 160 ms, is invisible to it;
 * its grid is coarse (0.05 duty) where it matters: a valve opens only above ≈ 0.2-0.3 duty,
   and the piston's response to one more 0.05 there is large, so the best small correction
-  is often between two grid points (``docs/controllers.md``: a 0.01 grid in 0.15-0.40
-  lowered its error by ≈ 20 % at 3× the cost);
+  is often between two grid points. ``OracleConfig.fine_band = (0.15, 0.40, 0.01)`` adds
+  the duties in between: with w_open 0.01 (``configs/oracle/oracle_fine.yaml``) it has
+  0.371 % / 276 openings per min on the validation seeds against the default's 0.460 / 219
+  (``docs/agents.md``, "A more accurate teacher"), at ≈ 1.4× the search time;
 * J trades position error against openings (w_open) and sums |e| over the horizon, while
   (4.1) is the mean |e| over the cycle with openings counted apart.
 
