@@ -31,7 +31,14 @@ from pneumo_env.errors import UserError
 from pneumo_env.files import atomic_path, ensure_writable_dir, savefig, write_text
 from pneumo_env.loading import from_mapping, read_mapping
 from pneumo_env.provenance import git_revision, package_version
-from pneumo_env.validation import check_bool, check_choice, check_int, check_range, check_str
+from pneumo_env.validation import (
+    check_bool,
+    check_choice,
+    check_int,
+    check_range,
+    check_str,
+    is_real,
+)
 
 ALGOS = ("ppo", "sac", "recurrent_ppo")
 VEC_ENVS = ("dummy", "subproc", "native")
@@ -212,7 +219,7 @@ class LinearSchedule:
             raise UserError(f"{field_name}={spec!r} must be a number or {{linear: [start, end]}}")
         start, end = pair
         for name, v in (("start", start), ("end", end)):
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
+            if not is_real(v) or not np.isfinite(float(v)):
                 raise UserError(f"{field_name}.linear {name}={v!r} must be a finite number")
         if not (0.0 < start <= 1.0 and 0.0 <= end <= start):
             raise UserError(
