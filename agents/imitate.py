@@ -87,6 +87,14 @@ class ImitationConfig:
     duty, ``"l1"`` its conditional median. Where the history cannot tell whether the oracle
     fires a pulse (its actions are mostly exact zeros and pulses of 0.2-1 duty), the mean is
     a sub-threshold duty that moves no valve; the median is the more likely of the two."""
+    zero_weight: float = 1.0
+    """Weight, in the student's regression loss, of the samples whose oracle action is an
+    exact zero (no pulse); the others weigh 1. With ``loss: l1`` the student then fits the
+    weighted median: in a state where the oracle fires a pulse with probability p and waits
+    otherwise, the student fires only if p > zero_weight / (1 + zero_weight) (1: p > 1/2, the
+    plain median; 2: p > 2/3). It biases an ambiguous state toward no pulse, where the
+    student's pulses are at a premium (it fires twice as often as its teacher). 1: unweighted
+    (bit for bit the plain loss)."""
     value_warmup_steps: int = 0
     """After the last iteration: env steps per env of the student alone whose discounted
     returns (``gamma``) the PPO critic is regressed onto, so that RL fine-tuning
@@ -112,6 +120,7 @@ class ImitationConfig:
         check_int(o, "value_warmup_steps", self.value_warmup_steps, 0)
         check_range(o, "gamma", self.gamma, 0.0, 1.0, hi_open=True)
         check_range(o, "beta_decay", self.beta_decay, 0.0, 1.0)
+        check_range(o, "zero_weight", self.zero_weight, 0.0, 1e3, lo_open=True)
         check_range(o, "learning_rate", self.learning_rate, 0.0, 1.0, lo_open=True)
         check_bool(o, "progress", self.progress)
         check_choice(o, "loss", self.loss, LOSSES)
@@ -224,13 +233,22 @@ def collect(venv, expert, student, obs, info, beta, rng, steps):
     return (*flat, obs, info, (student_err, student_open, student_steps))
 
 
-def regress(params, predict, x, y, cfg, rng, loss_name="mse") -> float:
+def regress(params, predict, x, y, cfg, rng, loss_name="mse", weight=None) -> float:
     """``cfg.epochs`` passes of minibatch regression (``loss_name``: ``"mse"`` or ``"l1"``)
     of ``predict(x)`` onto ``y`` (both (n, 1) tensors), Adam on ``params``; returns the last
-    epoch's mean loss."""
+    epoch's mean loss. ``weight``: None (every sample weighs 1) or an (n, 1) tensor of sample
+    weights (each minibatch's loss is then the weighted mean)."""
     import torch
 
-    loss_fn = getattr(torch.nn.functional, LOSSES[loss_name])
+    plain = getattr(torch.nn.functional, LOSSES[loss_name])
+    if weight is None:
+        loss_fn = plain
+    else:
+
+        def loss_fn(pred, target, idx):
+            w = weight[idx]
+            return (plain(pred, target, reduction="none") * w).sum() / w.sum()
+
     opt = torch.optim.Adam(params, lr=cfg.learning_rate)
     loss_sum = 0.0
     for _ in range(cfg.epochs):
@@ -238,7 +256,8 @@ def regress(params, predict, x, y, cfg, rng, loss_name="mse") -> float:
         loss_sum, batches = 0.0, 0
         for i in range(0, len(y), cfg.batch_size):
             idx = order[i : i + cfg.batch_size]
-            loss = loss_fn(predict(x[idx]), y[idx])
+            args = (idx,) if weight is not None else ()
+            loss = loss_fn(predict(x[idx]), y[idx], *args)
             opt.zero_grad()
             loss.backward()
             opt.step()
@@ -248,15 +267,20 @@ def regress(params, predict, x, y, cfg, rng, loss_name="mse") -> float:
 
 
 def fit(policy, xs, ys, cfg, rng) -> float:
-    """Regress the actor's Gaussian mean onto the expert's actions ``ys`` (``cfg.loss``)."""
+    """Regress the actor's Gaussian mean onto the expert's actions ``ys`` (``cfg.loss``; the
+    oracle's zeros weighted by ``cfg.zero_weight``)."""
     import torch
 
     params = list(policy.mlp_extractor.policy_net.parameters()) + list(
         policy.action_net.parameters()
     )
+    y = torch.as_tensor(ys)[:, None]
+    weight = None
+    if cfg.zero_weight != 1.0:
+        weight = torch.where(y == 0.0, cfg.zero_weight, 1.0).to(y.dtype)
     return regress(
         params, lambda x: policy.get_distribution(x).distribution.mean,
-        torch.as_tensor(xs), torch.as_tensor(ys)[:, None], cfg, rng, cfg.loss,
+        torch.as_tensor(xs), y, cfg, rng, cfg.loss, weight,
     )  # fmt: skip
 
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import yaml
 
-from agents.imitate import ImitationConfig, imitate, regress
+from agents.imitate import ImitationConfig, fit, imitate, make_student, regress, student_actions
 
 
 def _config(tmp_path, name: str, **fields) -> ImitationConfig:
@@ -113,6 +113,27 @@ def test_l1_fits_the_median_where_mse_fits_the_mean(tmp_path):
     assert fitted["l1"] == pytest.approx(0.0, abs=0.02)
 
 
+@pytest.mark.slow
+def test_zero_weight_fits_the_weighted_median(tmp_path):
+    """The oracle fires a 0.8-duty pulse 60 % of the time on one ambiguous observation: the
+    plain L1 student (zero_weight 1) fires it (the median, 0.8), the student with the zeros
+    weighted 2 holds 0 (it fires only where the pulse's probability exceeds 2/3). Through
+    :func:`fit` on a real student, so the config's weight reaches the loss. Tolerance 0.05
+    duty after 300 epochs of Adam."""
+    rng = np.random.default_rng(0)
+    ys = np.where(rng.random(2000) < 0.6, 0.8, 0.0).astype(np.float32)
+    fitted = {}
+    for w in (1.0, 2.0):
+        cfg = _config(tmp_path, "x", loss="l1", zero_weight=w, epochs=300, batch_size=2000,
+                      learning_rate=0.01)  # fmt: skip
+        policy = make_student(cfg).policy
+        obs = np.tile(policy.observation_space.sample() * 0.0, (2000, 1)).astype(np.float32)
+        fit(policy, obs, ys, cfg, np.random.default_rng(1))
+        fitted[w] = float(student_actions(policy, obs[:1])[0, 0])
+    assert fitted[1.0] == pytest.approx(0.8, abs=0.05)
+    assert fitted[2.0] == pytest.approx(0.0, abs=0.05)
+
+
 def test_config_rejects_bad_fields(tmp_path):
     with pytest.raises(ValueError, match=r"loss='huber' must be one of \['l1', 'mse'\]"):
         _config(tmp_path, "x", loss="huber")
@@ -120,6 +141,8 @@ def test_config_rejects_bad_fields(tmp_path):
         _config(tmp_path, "x", beta_decay=1.5)
     with pytest.raises(ValueError, match="iterations"):
         _config(tmp_path, "x", iterations=0)
+    with pytest.raises(ValueError, match=r"zero_weight=0"):
+        _config(tmp_path, "x", zero_weight=0.0)
     bad = tmp_path / "c.yaml"
     bad.write_text("name: x\nbogus: 1\n")
     with pytest.raises(ValueError, match="bogus"):
