@@ -1,5 +1,5 @@
-"""scripts/rebuild_scoreboard.py (rebuild and merge a suite folder from its rows) and
-scripts/dead_band.py (static samples of a reference)."""
+"""scripts/rebuild_scoreboard.py (rebuild and merge a suite folder from its rows),
+scripts/dead_band.py (static samples of a reference) and scripts/pulse_stats.py (pulses)."""
 
 from __future__ import annotations
 
@@ -81,3 +81,40 @@ def test_goal_check_names_an_agent_missing_from_the_rows(monkeypatch, capsys) ->
     goal_check.main()
     table = capsys.readouterr().out
     assert "| pid | 64 |" in table and "| resistance_feedforward | 64 |" in table
+
+
+def test_pulse_stats_counts_pulses_flips_and_hold_openings() -> None:
+    """scripts/pulse_stats.py on hand-made traces of one episode: a step of the reference at
+    period 10 (periods 0-4 and 10-14 are not holds: fewer than 5 unchanged periods before
+    them), pulses of +0.3, −0.3, +0.3 and sub-threshold duties of 0.1 (not pulses)."""
+    from types import SimpleNamespace
+
+    ps = _script("pulse_stats")
+    n = 30
+    ref = np.where(np.arange(n) < 10, 0.2, 0.5)[:, None]
+    duty = np.zeros((n, 1))
+    duty[[3, 12, 20], 0] = [0.3, -0.3, 0.3]
+    duty[[6, 25], 0] = 0.1
+    openings = np.zeros((n, 1, 2), dtype=np.int64)
+    openings[[3, 20], 0, 0] = 1  # supply openings: period 3 (not a hold), period 20 (a hold)
+    openings[12, 0, 1] = 1  # an exhaust opening during the move after the step
+    st = ps.episode_stats(SimpleNamespace(reference=ref, duty=duty, openings=openings))
+    assert st["pulses"][0] == 3  # 0.1 is below PULSE_DUTY
+    assert st["flips"][0] == 2  # + to −, − to +
+    assert st["hold_periods"][0] == n - 10  # periods 5-9 and 15-29
+    assert st["hold_openings"][0] == 1 and st["move_openings"][0] == 2
+
+
+def test_pulse_stats_dead_zone_zeroes_small_actions() -> None:
+    ps = _script("pulse_stats")
+
+    class Fixed:
+        env_kwargs = {"history": 2}
+
+        def predict(self, obs, state=None, episode_start=None, deterministic=True):
+            return np.array([[0.05], [-0.15], [0.25], [-0.9]], np.float32), None
+
+    dz = ps.DeadZone(Fixed(), 0.2)
+    action, _ = dz.predict(np.zeros((4, 3)))
+    np.testing.assert_array_equal(action[:, 0], np.float32([0.0, 0.0, 0.25, -0.9]))
+    assert dz.env_kwargs == {"history": 2}
