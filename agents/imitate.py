@@ -92,9 +92,10 @@ class ImitationConfig:
     exact zero (no pulse); the others weigh 1. With ``loss: l1`` the student then fits the
     weighted median: in a state where the oracle fires a pulse with probability p and waits
     otherwise, the student fires only if p > zero_weight / (1 + zero_weight) (1: p > 1/2, the
-    plain median; 2: p > 2/3). It biases an ambiguous state toward no pulse, where the
-    student's pulses are at a premium (it fires twice as often as its teacher). 1: unweighted
-    (bit for bit the plain loss)."""
+    plain median; 2: p > 2/3), to bias the states where the history cannot tell toward no
+    pulse (the fine-band students fire twice as often as their teacher). 1: unweighted (bit
+    for bit the plain loss). Weights 2 and 4 moved the students along the error-openings
+    front, not past it (``docs/agents.md``, "Pulses the student fires")."""
     value_warmup_steps: int = 0
     """After the last iteration: env steps per env of the student alone whose discounted
     returns (``gamma``) the PPO critic is regressed onto, so that RL fine-tuning
@@ -240,15 +241,7 @@ def regress(params, predict, x, y, cfg, rng, loss_name="mse", weight=None) -> fl
     weights (each minibatch's loss is then the weighted mean)."""
     import torch
 
-    plain = getattr(torch.nn.functional, LOSSES[loss_name])
-    if weight is None:
-        loss_fn = plain
-    else:
-
-        def loss_fn(pred, target, idx):
-            w = weight[idx]
-            return (plain(pred, target, reduction="none") * w).sum() / w.sum()
-
+    loss_fn = getattr(torch.nn.functional, LOSSES[loss_name])
     opt = torch.optim.Adam(params, lr=cfg.learning_rate)
     loss_sum = 0.0
     for _ in range(cfg.epochs):
@@ -256,8 +249,12 @@ def regress(params, predict, x, y, cfg, rng, loss_name="mse", weight=None) -> fl
         loss_sum, batches = 0.0, 0
         for i in range(0, len(y), cfg.batch_size):
             idx = order[i : i + cfg.batch_size]
-            args = (idx,) if weight is not None else ()
-            loss = loss_fn(predict(x[idx]), y[idx], *args)
+            pred = predict(x[idx])
+            if weight is None:
+                loss = loss_fn(pred, y[idx])
+            else:
+                w = weight[idx]
+                loss = (loss_fn(pred, y[idx], reduction="none") * w).sum() / w.sum()
             opt.zero_grad()
             loss.backward()
             opt.step()
