@@ -27,12 +27,8 @@ Defaults: every family, plant sets ``nominal default harsh``, the validation see
 from __future__ import annotations
 
 import argparse
-import sys
-from pathlib import Path
 
 import numpy as np
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 PULSE_DUTY = 0.17
 """|signed duty| above which a period counts as a pulse [-] (below the ≈0.195 opening duty)."""
