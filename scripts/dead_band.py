@@ -21,21 +21,12 @@ import argparse
 
 import numpy as np
 
+from pneumo_env.evaluation.metrics import static_mask
 from pneumo_env.evaluation.suite import Job, job_traces
 from pneumo_env.policies import make_policy
 
 ZERO_BAND = 0.02
 """The suite's zero band [fraction of stroke] (``metrics.REFERENCE_BANDS``)."""
-
-
-def static_mask(reference: np.ndarray, settle_steps: int) -> np.ndarray:
-    """True where the reference equals each of its previous ``settle_steps`` samples."""
-    r = np.asarray(reference)
-    moved = np.concatenate([[True], r[1:] != r[:-1]])
-    since = np.zeros(r.size, dtype=np.int64)
-    for k in range(1, r.size):
-        since[k] = 0 if moved[k] else since[k - 1] + 1
-    return since >= settle_steps
 
 
 def main(argv: list[str] | None = None) -> None:

@@ -30,6 +30,8 @@ import argparse
 
 import numpy as np
 
+from pneumo_env.evaluation.metrics import static_mask
+
 PULSE_DUTY = 0.17
 """|signed duty| above which a period counts as a pulse [-] (below the ≈0.195 opening duty)."""
 HOLD_PERIODS = 5
@@ -67,10 +69,7 @@ def episode_stats(tr) -> dict[str, np.ndarray]:
     """Per-seed sums of one job's traces (:class:`~pneumo_env.evaluation.suite.JobTraces`)."""
     ref, duty = tr.reference, tr.duty
     openings = tr.openings.sum(axis=2)
-    hold = np.zeros_like(ref, dtype=bool)
-    h = HOLD_PERIODS
-    hold[h:] = np.all([np.abs(ref[h:] - ref[h - k : len(ref) - k]) < 1e-9 for k in range(1, h + 1)],
-                      axis=0)  # fmt: skip
+    hold = np.stack([static_mask(ref[:, i], HOLD_PERIODS) for i in range(ref.shape[1])], axis=1)
     pulse = np.abs(duty) > PULSE_DUTY
     flips = np.zeros(ref.shape[1])
     for i in range(ref.shape[1]):

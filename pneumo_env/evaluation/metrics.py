@@ -130,6 +130,17 @@ END_STOP_MARGIN = 0.02
 [fraction of stroke]."""
 
 
+def static_mask(reference: np.ndarray, settle_steps: int) -> np.ndarray:
+    """True where the reference equals each of its previous ``settle_steps`` samples (the
+    first sample counts as a change): a hold of the reference, ``settle_steps`` after it began."""
+    r = np.asarray(reference)
+    moved = np.concatenate([[True], r[1:] != r[:-1]])
+    since = np.zeros(r.size, dtype=np.int64)
+    for k in range(1, r.size):
+        since[k] = 0 if moved[k] else since[k - 1] + 1
+    return since >= settle_steps
+
+
 def band_masks(reference: np.ndarray) -> dict[str, np.ndarray]:
     """Boolean mask of each :data:`REFERENCE_BANDS` band; every sample is in exactly one."""
     r = np.asarray(reference, dtype=np.float64)
