@@ -4,7 +4,9 @@
 writes the run's config **frozen** (a residual agent's base controller with every field of
 its config, so a later retune of ``baselines/configs/<base>.yaml`` cannot change the shipped
 agent), records a golden evaluation and writes the manifest. :func:`verify` replays the
-golden evaluation and requires the same actions and positions, bit for bit.
+golden evaluation with the recorded actions applied (teacher forcing): the agent must give
+each recorded action again, to :data:`ACTION_ATOL`, and the plant must give the recorded
+positions, to :data:`POSITION_ATOL`.
 
 The golden evaluation: :data:`GOLDEN_STEPS` periods of :data:`GOLDEN_ENV_ID` from
 ``reset(seed=GOLDEN_SEED)`` with the agent's own observation options, through the
@@ -12,6 +14,14 @@ evaluation harness (:func:`pneumo_env.evaluation.runner.run_episode`). It pins t
 the normalisation, the base controller *and* the env: a deliberate change to the plant or
 the env that moves these trajectories needs a re-ship (one command,
 ``python scripts/ship_agents.py``), which the diff of ``golden.json`` then shows.
+
+Why the replay applies the recorded actions instead of the agent's own: torch's float32
+kernels round differently on different CPUs (AVX2 against AVX-512: 3e-8 in the first
+action), and a closed loop of on/off valves can turn such a difference into a different
+pulse a few periods later (replaying the records of 2026-12 on another CPU, the actions of
+8 of 11 agents parted by 0.01-1.2 within 400 periods). Driven by the recorded actions, the
+observations are the recorded ones, so the agent's answer to each differs from the record
+by float32 rounding only, and the float64 plant repeats its positions.
 """
 
 from __future__ import annotations
@@ -32,6 +42,13 @@ GOLDEN_ENV_ID = "PneumoActuatorRandomized-v1"
 GOLDEN_SEED = 0
 GOLDEN_STEPS = 400
 """PWM periods (8 s) of the golden evaluation."""
+ACTION_ATOL = 1e-5
+"""Largest difference [duty] between a replayed and a recorded action: float32 rounding of
+the network on another CPU (the ONNX export's tolerance, tests/agents/test_export.py)."""
+POSITION_ATOL = 1e-9
+"""Largest difference [fraction of stroke] between replayed and recorded positions: the
+plant is float64 and sees the recorded actions bit for bit, so only a change of the plant or
+the env (or of its float64 arithmetic) moves them."""
 EXTRA_FILES = ("learning_curve.csv", "final_eval.json")
 """Training records copied beside the model when present (for ``agents.evaluate``'s curves)."""
 SCORES = "suite_scores.json"
@@ -63,25 +80,66 @@ def record_golden(policy: Any) -> dict[str, Any]:
     }
 
 
+class _Replay:
+    """``policy`` asked at every period, the recorded action applied (teacher forcing)."""
+
+    def __init__(self, policy: Any, actions: list[float]) -> None:
+        self.policy, self.actions, self.k, self.answers = policy, actions, 0, []
+        self.env_kwargs = dict(getattr(policy, "env_kwargs", {}))
+        for hook in ("observe", "bind", "reset"):
+            if hasattr(policy, hook):
+                setattr(self, hook, getattr(policy, hook))
+
+    def predict(self, obs, state=None, episode_start=None, deterministic=True):
+        action, state = self.policy.predict(obs, state, episode_start, deterministic)
+        action = np.asarray(action)
+        self.answers.append(float(action.reshape(-1)[0]))
+        self.k += 1
+        return np.full(action.shape, self.actions[self.k], dtype=action.dtype), state
+
+
 def compare_golden(policy: Any, golden: dict[str, Any]) -> None:
-    """Raise AssertionError naming the first period where ``policy`` leaves ``golden``."""
-    now = record_golden(policy)
-    for key in ("env_id", "env_kwargs", "seed", "steps"):
-        if now[key] != golden[key]:
-            raise AssertionError(f"golden {key}={golden[key]!r}, now {now[key]!r}")
+    """Raise AssertionError naming the first period where ``policy`` (asked with the
+    recorded actions applied) or the plant leaves ``golden`` by more than
+    :data:`ACTION_ATOL` / :data:`POSITION_ATOL`."""
+    from pneumo_env.evaluation.runner import run_episode
+
+    for key, now in (("env_id", GOLDEN_ENV_ID), ("seed", GOLDEN_SEED), ("steps", GOLDEN_STEPS)):
+        if now != golden[key]:
+            raise AssertionError(f"golden {key}={golden[key]!r}, now {now!r}")
+    env_kwargs = dict(getattr(policy, "env_kwargs", {}))
+    if env_kwargs != golden["env_kwargs"]:
+        raise AssertionError(f"golden env_kwargs={golden['env_kwargs']!r}, now {env_kwargs!r}")
     for key in ("action", "position"):
-        a, b = np.asarray(golden[key]), np.asarray(now[key])
-        if a.shape != b.shape or not np.array_equal(a, b):
-            k = int(np.argmax(a != b)) if a.shape == b.shape else min(a.size, b.size)
+        rec = np.asarray(golden[key], dtype=float)
+        if rec.shape != (GOLDEN_STEPS + 1,) or not np.isfinite(rec).all():
+            k = int(np.argmax(~np.isfinite(rec))) if rec.ndim == 1 else -1
             raise AssertionError(
-                f"{getattr(policy, 'name', policy)}: {key} differs from the golden record "
-                f"first at period {k} ({a[k] if k < a.size else None!r} recorded, "
-                f"{b[k] if k < b.size else None!r} now)"
+                f"golden {key} must be {GOLDEN_STEPS + 1} finite numbers "
+                f"(shape {rec.shape}, first non-finite at period {k} )"
+            )
+    replay = _Replay(policy, golden["action"])
+    tr = run_episode(replay, GOLDEN_ENV_ID, seed=GOLDEN_SEED, n_steps=GOLDEN_STEPS)
+    name = getattr(policy, "name", policy)
+    for key, now, atol in (
+        ("action", [0.0, *replay.answers], ACTION_ATOL),
+        ("position", [float(v) for v in tr.position], POSITION_ATOL),
+    ):
+        a, b = np.asarray(golden[key], dtype=float), np.asarray(now, dtype=float)
+        if a.shape != b.shape:
+            raise AssertionError(f"{name}: golden {key} has {a.size} periods, now {b.size}")
+        bad = ~(np.abs(a - b) <= atol)  # a NaN is a miss
+        if bad.any():
+            k = int(np.argmax(bad))
+            raise AssertionError(
+                f"{name}: {key} differs from the golden record by more than {atol:g} first "
+                f"at period {k} ({a[k]!r} recorded, {b[k]!r} now)"
             )
 
 
 def verify(name: str) -> None:
-    """Load the shipped agent ``name`` and replay its golden evaluation exactly."""
+    """Load the shipped agent ``name`` and replay its golden evaluation
+    (:func:`compare_golden`)."""
     from agents.policy import SB3Policy
 
     policy = SB3Policy(name)
@@ -138,8 +196,7 @@ def ship(
     if scores is not None:
         (stage / SCORES).write_text(json.dumps(scores, indent=1) + "\n")
     policy = SB3Policy(stage)
-    golden = record_golden(policy)
-    (stage / catalog.GOLDEN).write_text(json.dumps(golden, indent=1) + "\n")
+    (stage / catalog.GOLDEN).write_text(_golden_text(policy, stage, dest / name))
     digests = {
         f.name: catalog.sha256(f.read_bytes()) for f in sorted(stage.iterdir()) if f.is_file()
     }
@@ -161,6 +218,26 @@ def ship(
     shutil.rmtree(dest / name, ignore_errors=True)
     stage.rename(dest / name)
     return dest / name
+
+
+def _golden_text(policy: Any, stage: Path, old: Path) -> str:
+    """The golden record of the staged agent: the one already shipped under its name if
+    the agent is the same (:func:`_same_agent`) and replays it (:func:`compare_golden`), so
+    that re-shipping on another CPU leaves ``golden.json`` as it was; else a new recording."""
+    if (old / catalog.MANIFEST).is_file() and (old / catalog.GOLDEN).is_file():
+        digests = {
+            f: catalog.sha256((stage / f).read_bytes())
+            for f in (catalog.MODEL, catalog.VECNORMALIZE)
+            if (stage / f).is_file()
+        }
+        if _same_agent(old, stage, digests):
+            text = (old / catalog.GOLDEN).read_text()
+            try:
+                compare_golden(policy, json.loads(text))
+                return text
+            except AssertionError:
+                pass  # the env or the plant changed: record anew
+    return json.dumps(record_golden(policy), indent=1) + "\n"
 
 
 def _same_agent(old: Path, new: Path, digests: dict[str, str]) -> bool:

@@ -42,6 +42,9 @@ SOURCES = {
     "v1_dagger_fine_ppo": (
         "runs/v1_dagger_h8_l1_feat300_fine_ppo_kl_mix_std__opening_weight=0.25_s100"
     ),
+    "v1_dagger_h16_ppo": (
+        "runs/v1_dagger_h16_l1_feat300_fine_big_ppo_kl_mix_std__opening_weight=0.25_s100"
+    ),
 }
 """The run folder each demo agent ships from (the opening-weight sweep's trials keep their
 names in runs/; chosen on validation seeds, docs/agents.md)."""

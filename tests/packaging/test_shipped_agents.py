@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import json
 import shutil
 from pathlib import Path
@@ -25,7 +26,9 @@ def test_the_demo_agents_are_shipped_as_package_data():
 
 
 @pytest.mark.parametrize("name", SHIPPED)
-def test_a_shipped_agent_reproduces_its_golden_record_exactly(name):
+def test_a_shipped_agent_reproduces_its_golden_record(name):
+    """Replayed with the recorded actions applied: the agent's actions within 1e-5 (float32
+    rounding on another CPU), the plant's positions within 1e-9 of stroke."""
     golden = json.loads((ROOT / "agents/shipped" / name / catalog.GOLDEN).read_text())
     assert golden["steps"] == shipping.GOLDEN_STEPS == len(golden["action"]) - 1
     assert len(set(golden["action"])) > 50  # a record of a policy that acts, not of zeros
@@ -81,6 +84,23 @@ def test_an_agent_is_named_or_a_path():
         SB3Policy("nope")
 
 
+def test_the_golden_replay_names_the_first_period_an_action_or_position_leaves():
+    """Tolerances that can fail: a recorded action moved by 1e-4 (ten times ACTION_ATOL) or a
+    position by 1e-7 of stroke is refused at that period; the record itself passes."""
+    policy = SB3Policy("v1_sac_scratch")
+    golden = json.loads((ROOT / "agents/shipped/v1_sac_scratch" / catalog.GOLDEN).read_text())
+    shipping.compare_golden(policy, golden)
+    for key, k, delta in (("action", 137, 1e-4), ("position", 250, 1e-7)):
+        bad = copy.deepcopy(golden)
+        bad[key][k] += delta
+        with pytest.raises(AssertionError, match=rf"{key} differs .* first at period {k} "):
+            shipping.compare_golden(policy, bad)
+    bad = copy.deepcopy(golden)
+    bad["action"][50] = float("nan")
+    with pytest.raises(AssertionError, match="first non-finite at period 50 "):
+        shipping.compare_golden(policy, bad)
+
+
 def test_a_run_folder_loads_like_the_shipped_copy_of_it():
     name = "v1_sac_scratch"
     run = ROOT / "runs" / name
@@ -114,8 +134,13 @@ def test_ship_is_one_command_and_keeps_the_version_of_an_unchanged_agent(tmp_pat
     dest = tmp_path / "shipped"
     (dest / "stale_agent").mkdir(parents=True)
     shipped = ROOT / "agents/shipped/v1_sac_scratch"
+    shutil.copytree(shipped, dest / "v1_sac_scratch")  # the set as committed
     scores = {"v1_sac_scratch": json.loads((shipped / shipping.SCORES).read_text())}
-    shipping.ship_set([run], dest, root=ROOT, scores=scores)
+    fresh = shipping.ship(run, tmp_path / "fresh", scores=scores)  # no record to keep
+    shipping.compare_golden(  # a new recording (on this CPU) replays the committed one
+        SB3Policy(shipped), json.loads((fresh / catalog.GOLDEN).read_text())
+    )
+    shipping.ship_set([run], dest, root=ROOT, scores=scores)  # the committed record kept
     assert sorted(p.name for p in dest.iterdir()) == ["v1_sac_scratch"]  # exactly the set
     for f in ("model.zip", "config.yaml", "golden.json", shipping.SCORES):
         got = (dest / "v1_sac_scratch" / f).read_bytes()
