@@ -242,11 +242,15 @@ def test_fuzzy_inference_and_map_equal_recorded_points(c: int) -> None:
     inference = FuzzyInference(cfg)
     points = DATA[f"fuzzy{c}_points"]
     e, y = points[:, 0], points[:, 1]
-    assert np.array_equal(inference.outputs(e, y), DATA[f"fuzzy{c}_exact"])
-    assert [inference.output(a, b) for a, b in points[:40]] == list(DATA[f"fuzzy{c}_exact"][:40])
+    # To 1e-12 duty, not bit for bit: numpy's SIMD sums and matmul round the centroid's
+    # area and moment differently on AVX2 and AVX-512 CPUs (1-2 ulp, 2e-16, measured).
+    tol = {"rtol": 0.0, "atol": 1e-12}
+    np.testing.assert_allclose(inference.outputs(e, y), DATA[f"fuzzy{c}_exact"], **tol)
+    scalar = [inference.output(a, b) for a, b in points[:40]]
+    np.testing.assert_allclose(scalar, DATA[f"fuzzy{c}_exact"][:40], **tol)
     m = FuzzyMap(inference, 25, 11)
-    assert np.array_equal(m.values, DATA[f"fuzzy{c}_map_values"])
-    assert np.array_equal([m.output(a, b) for a, b in points], DATA[f"fuzzy{c}_map"])
+    np.testing.assert_allclose(m.values, DATA[f"fuzzy{c}_map_values"], **tol)
+    np.testing.assert_allclose([m.output(a, b) for a, b in points], DATA[f"fuzzy{c}_map"], **tol)
 
 
 def test_fuzzy_exact_batch_equals_reference_points() -> None:
