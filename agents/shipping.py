@@ -84,7 +84,7 @@ class _Replay:
     """``policy`` asked at every period, the recorded action applied (teacher forcing)."""
 
     def __init__(self, policy: Any, actions: list[float]) -> None:
-        self.policy, self.actions, self.k, self.answers = policy, actions, 0, []
+        self.policy, self.actions, self.answers = policy, actions, []
         self.env_kwargs = dict(getattr(policy, "env_kwargs", {}))
         for hook in ("observe", "bind", "reset"):
             if hasattr(policy, hook):
@@ -93,9 +93,8 @@ class _Replay:
     def predict(self, obs, state=None, episode_start=None, deterministic=True):
         action, state = self.policy.predict(obs, state, episode_start, deterministic)
         action = np.asarray(action)
-        self.answers.append(float(action.reshape(-1)[0]))
-        self.k += 1
-        return np.full(action.shape, self.actions[self.k], dtype=action.dtype), state
+        self.answers.append(float(action.reshape(-1)[0]))  # period len(answers)
+        return np.full(action.shape, self.actions[len(self.answers)], dtype=action.dtype), state
 
 
 def compare_golden(policy: Any, golden: dict[str, Any]) -> None:
@@ -116,7 +115,7 @@ def compare_golden(policy: Any, golden: dict[str, Any]) -> None:
             k = int(np.argmax(~np.isfinite(rec))) if rec.ndim == 1 else -1
             raise AssertionError(
                 f"golden {key} must be {GOLDEN_STEPS + 1} finite numbers "
-                f"(shape {rec.shape}, first non-finite at period {k} )"
+                f"(shape {rec.shape}, first non-finite at period {k})"
             )
     replay = _Replay(policy, golden["action"])
     tr = run_episode(replay, GOLDEN_ENV_ID, seed=GOLDEN_SEED, n_steps=GOLDEN_STEPS)

@@ -97,7 +97,7 @@ def test_the_golden_replay_names_the_first_period_an_action_or_position_leaves()
             shipping.compare_golden(policy, bad)
     bad = copy.deepcopy(golden)
     bad["action"][50] = float("nan")
-    with pytest.raises(AssertionError, match="first non-finite at period 50 "):
+    with pytest.raises(AssertionError, match=r"first non-finite at period 50\)"):
         shipping.compare_golden(policy, bad)
 
 
