@@ -125,6 +125,13 @@ class TrainConfig:
     value [log of duty] before training (None: keep the saved one). The noise PPO explores
     with is the noise its objective averages over: near the valves' opening duties a wide
     Gaussian makes the mean hedge away from them."""
+    env_groups: list[dict[str, Any]] | None = None
+    """Sub-env groups with their own env options: a list of ``{n_envs: k, env_kwargs: {...}}``
+    whose ``n_envs`` sum to ``n_envs``; a group's ``env_kwargs`` replace those top-level keys
+    of ``env_kwargs`` (e.g. another reference mixture and opening weight for some of the
+    envs, so the reward can price openings per reference family). Sub-envs are numbered
+    group after group and seeded ``seed``, ``seed + 1``, ... across them. None: every sub-env
+    has ``env_kwargs``."""
     residual: dict[str, Any] | None = None
     """Residual RL (:mod:`agents.residual`): ``{"base": name, "scale": s}`` trains a correction
     on top of that controller, in training and in evaluation; None: the agent acts alone."""
@@ -167,12 +174,50 @@ class TrainConfig:
         lr = self.algo_kwargs.get("learning_rate") if isinstance(self.algo_kwargs, dict) else None
         if isinstance(lr, dict):
             LinearSchedule.from_config(lr)  # validates
+        if self.env_groups is not None:
+            self._check_env_groups()
         if self.residual is not None:
             from agents.residual import ResidualConfig
 
             if not isinstance(self.residual, dict):
                 raise UserError(f"TrainConfig.residual={self.residual!r} must be a mapping")
             ResidualConfig.from_dict(self.residual)  # validates
+
+    def _check_env_groups(self) -> None:
+        groups = self.env_groups
+        if not isinstance(groups, list) or not groups:
+            raise UserError(f"TrainConfig.env_groups={groups!r} must be a non-empty list")
+        total = 0
+        for j, group in enumerate(groups):
+            where = f"TrainConfig.env_groups[{j}]"
+            if not isinstance(group, dict):
+                raise UserError(f"{where}={group!r} must be a mapping")
+            unknown = sorted(set(group) - {"n_envs", "env_kwargs"})
+            if unknown:
+                raise UserError(
+                    f"{where} has no field(s) {unknown}; fields: ['n_envs', 'env_kwargs']"
+                )
+            check_int(where, "n_envs", group.get("n_envs"), 1)
+            if not isinstance(group.get("env_kwargs", {}), dict):
+                raise UserError(f"{where}.env_kwargs={group['env_kwargs']!r} must be a mapping")
+            total += group["n_envs"]
+        if total != self.n_envs:
+            raise UserError(
+                f"TrainConfig.env_groups: the groups' n_envs sum to {total}, "
+                f"not n_envs={self.n_envs}"
+            )
+
+    def sub_env_kwargs(self) -> list[dict[str, Any]]:
+        """The env options of each group (one mapping for all envs without ``env_groups``)."""
+        if self.env_groups is None:
+            return [dict(self.env_kwargs)]
+        return [{**self.env_kwargs, **g.get("env_kwargs", {})} for g in self.env_groups]
+
+    def group_sizes(self) -> list[int]:
+        """The number of sub-envs of each entry of :meth:`sub_env_kwargs`."""
+        if self.env_groups is None:
+            return [self.n_envs]
+        return [int(g["n_envs"]) for g in self.env_groups]
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> TrainConfig:
@@ -338,8 +383,14 @@ def check_envs(cfg: TrainConfig) -> None:
     """
     import gymnasium as gym
 
+    train_fields = [("env_id/env_kwargs", cfg.env_id, cfg.env_kwargs)]
+    if cfg.env_groups is not None:
+        train_fields = [
+            (f"env_groups[{j}].env_kwargs", cfg.env_id, kwargs)
+            for j, kwargs in enumerate(cfg.sub_env_kwargs())
+        ]
     for field_name, env_id, kwargs in (
-        ("env_id/env_kwargs", cfg.env_id, cfg.env_kwargs),
+        *train_fields,
         ("eval_env_id/eval_env_kwargs", cfg.eval_env_id, cfg.eval_env_kwargs),
     ):
         with user_input(f"TrainConfig.{field_name}", (gym.error.Error,)):
@@ -353,6 +404,7 @@ def train(cfg: TrainConfig) -> Path:
     from stable_baselines3 import PPO, SAC
     from stable_baselines3.common.callbacks import BaseCallback
     from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.monitor import Monitor
     from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
 
     import pneumo_env  # noqa: F401
@@ -370,17 +422,29 @@ def train(cfg: TrainConfig) -> Path:
     if cfg.vec_env == "native":
         from stable_baselines3.common.vec_env import VecMonitor
 
-        from agents.vec_env import NativeVecEnv
+        from agents.vec_env import GroupedVecEnv, NativeVecEnv
 
-        venv = VecMonitor(NativeVecEnv(cfg.env_id, cfg.n_envs, cfg.env_kwargs))
+        natives = [
+            NativeVecEnv(cfg.env_id, n, kwargs)
+            for n, kwargs in zip(cfg.group_sizes(), cfg.sub_env_kwargs(), strict=True)
+        ]
+        venv = VecMonitor(natives[0] if cfg.env_groups is None else GroupedVecEnv(natives))
         venv.seed(cfg.seed)
-    else:
+    elif cfg.env_groups is None:
         venv = make_vec_env(
             lambda: make_env(cfg.env_id, cfg.env_kwargs, cfg.residual),
             n_envs=cfg.n_envs,
             seed=cfg.seed,
             vec_env_cls=DummyVecEnv if cfg.vec_env == "dummy" else SubprocVecEnv,
         )
+    else:  # one env function per sub-env, group after group; seeded as make_vec_env seeds
+        fns = [
+            (lambda kw=kwargs: Monitor(make_env(cfg.env_id, kw, cfg.residual)))
+            for n, kwargs in zip(cfg.group_sizes(), cfg.sub_env_kwargs(), strict=True)
+            for _ in range(n)
+        ]
+        venv = (DummyVecEnv if cfg.vec_env == "dummy" else SubprocVecEnv)(fns)
+        venv.seed(cfg.seed)
     if cfg.normalize_obs:
         venv = VecNormalize(venv, norm_obs=True, norm_reward=False)
 

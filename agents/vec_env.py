@@ -112,3 +112,106 @@ class NativeVecEnv(VecEnv):
         self, wrapper_class: type[gym.Wrapper], indices: VecEnvIndices = None
     ) -> list[bool]:
         return [False for _ in self._indices(indices)]
+
+
+class GroupedVecEnv(VecEnv):
+    """Groups of native vector envs with different env options, stepped side by side as one.
+
+    Each group is a :class:`NativeVecEnv` of its own options (e.g. another reference mixture
+    and opening weight, ``TrainConfig.env_groups``); the grouped env's sub-envs are the first
+    group's, then the second's, and so on. ``seed(s)`` seeds sub-env ``k`` (over all groups)
+    with ``s + k``, as one :class:`NativeVecEnv` of all of them would, so each group steps
+    exactly as a :class:`NativeVecEnv` seeded ``s + offset`` (``tests/agents/test_vec_env.py``).
+
+    Args:
+        groups: the groups; their observation and action spaces must be equal.
+
+    Raises:
+        ValueError: no group, or groups whose spaces differ (the message names the group).
+    """
+
+    def __init__(self, groups: Sequence[NativeVecEnv]) -> None:
+        if not groups:
+            raise ValueError("GroupedVecEnv needs at least one group")
+        first = groups[0]
+        for j, g in enumerate(groups[1:], start=1):
+            for name in ("observation_space", "action_space"):
+                if getattr(g, name) != getattr(first, name):
+                    raise ValueError(
+                        f"GroupedVecEnv: group {j}'s {name} {getattr(g, name)} differs from "
+                        f"group 0's {getattr(first, name)}"
+                    )
+        self.groups = list(groups)
+        sizes = [g.num_envs for g in self.groups]
+        self._starts = np.concatenate([[0], np.cumsum(sizes)]).astype(int)
+        self.render_mode = None
+        super().__init__(int(sum(sizes)), first.observation_space, first.action_space)
+        self._actions: np.ndarray | None = None
+
+    def _slices(self):
+        return [
+            (g, slice(a, b))
+            for g, a, b in zip(self.groups, self._starts[:-1], self._starts[1:], strict=True)
+        ]
+
+    def reset(self) -> np.ndarray:
+        for g, s in self._slices():
+            g._seeds = self._seeds[s]
+            g._options = self._options[s]
+        obs = np.concatenate([g.reset() for g in self.groups])
+        self.reset_infos = [{} for _ in range(self.num_envs)]
+        self._reset_seeds()
+        self._reset_options()
+        return obs
+
+    def step_async(self, actions: np.ndarray) -> None:
+        self._actions = np.asarray(actions).reshape((self.num_envs, *self.action_space.shape))
+
+    def step_wait(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict[str, Any]]]:
+        parts = [g.step(self._actions[s]) for g, s in self._slices()]
+        infos: list[dict[str, Any]] = []
+        for part in parts:
+            infos.extend(part[3])
+        return (
+            np.concatenate([p[0] for p in parts]),
+            np.concatenate([p[1] for p in parts]),
+            np.concatenate([p[2] for p in parts]),
+            infos,
+        )
+
+    def close(self) -> None:
+        for g in self.groups:
+            g.close()
+
+    def _locate(self, indices: VecEnvIndices) -> list[tuple[NativeVecEnv, int]]:
+        if indices is None:
+            indices = range(self.num_envs)
+        elif isinstance(indices, int):
+            indices = [indices]
+        out = []
+        for k in indices:
+            j = int(np.searchsorted(self._starts, k, side="right")) - 1
+            out.append((self.groups[j], k - int(self._starts[j])))
+        return out
+
+    def get_attr(self, attr_name: str, indices: VecEnvIndices = None) -> list[Any]:
+        """The attribute of each requested sub-env's group."""
+        return [g.get_attr(attr_name, k)[0] for g, k in self._locate(indices)]
+
+    def set_attr(self, attr_name: str, value: Any, indices: VecEnvIndices = None) -> None:
+        raise AttributeError(
+            f"GroupedVecEnv: the sub-envs of a group share one engine; cannot set {attr_name!r}"
+        )
+
+    def env_method(
+        self, method_name: str, *method_args: Any, indices: VecEnvIndices = None, **kwargs: Any
+    ) -> list[Any]:
+        return [
+            g.env_method(method_name, *method_args, indices=k, **kwargs)[0]
+            for g, k in self._locate(indices)
+        ]
+
+    def env_is_wrapped(
+        self, wrapper_class: type[gym.Wrapper], indices: VecEnvIndices = None
+    ) -> list[bool]:
+        return [False for _ in self._locate(indices)]

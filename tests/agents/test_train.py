@@ -94,6 +94,29 @@ def test_config_rejects_unknown_field_and_bad_algo(tmp_path):
         TrainConfig.from_yaml(CONFIGS["ppo"], ["total_timesteps=0"])
 
 
+def test_env_groups_are_checked_and_named_in_errors(tmp_path):
+    from agents.train import check_envs
+
+    with pytest.raises(ValueError, match=r"sum to 3, not n_envs=2"):
+        _method(tmp_path, "g", env_groups=[{"n_envs": 1}, {"n_envs": 2}])
+    with pytest.raises(ValueError, match=r"env_groups\[1\] has no field\(s\) \['envs'\]"):
+        _method(tmp_path, "g", env_groups=[{"n_envs": 1}, {"envs": 1}])
+    with pytest.raises(ValueError, match=r"env_groups\[0\]\.n_envs"):
+        _method(tmp_path, "g", env_groups=[{"n_envs": 0}, {"n_envs": 2}])
+    with pytest.raises(ValueError, match=r"must be a non-empty list"):
+        _method(tmp_path, "g", env_groups=[])
+    cfg = _method(
+        tmp_path,
+        "g",
+        env_groups=[{"n_envs": 1, "env_kwargs": {"opening_weight": -1}}, {"n_envs": 1}],
+    )
+    assert cfg.group_sizes() == [1, 1]
+    assert cfg.sub_env_kwargs()[0]["opening_weight"] == -1
+    assert cfg.sub_env_kwargs()[0]["episode_steps"] == 100  # the shared options stay
+    with pytest.raises(ValueError, match=r"env_groups\[0\]\.env_kwargs.*opening_weight"):
+        check_envs(cfg)
+
+
 def _method(tmp_path, name: str, **fields) -> TrainConfig:
     base = {
         "name": name,
@@ -117,8 +140,20 @@ def _method(tmp_path, name: str, **fields) -> TrainConfig:
     return TrainConfig.from_dict(base)
 
 
+_GROUPS = [  # a dearer opening on sine and chirp references (issue "Agents that generalise")
+    {
+        "n_envs": 1,
+        "env_kwargs": {
+            "opening_weight": 1.0,
+            "reference": {"type": "family_mixture", "names": ["sine", "chirp"]},
+        },
+    },
+    {"n_envs": 1},
+]
 METHODS = {
     "native_vec_env": {"vec_env": "native"},
+    "env_groups_native": {"vec_env": "native", "env_groups": _GROUPS},
+    "env_groups_dummy": {"vec_env": "dummy", "env_groups": _GROUPS},
     "recurrent_ppo": {"algo": "recurrent_ppo"},
     "asymmetric_critic": {
         "asymmetric_critic": True,

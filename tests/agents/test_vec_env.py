@@ -57,3 +57,60 @@ def test_sb3_api_and_short_ppo_run() -> None:
     obs = vec.reset()
     action, _ = model.predict(obs, deterministic=True)
     assert action.shape == (4, 1)
+
+
+def _grouped(kwargs_a: dict, kwargs_b: dict, n_a: int, n_b: int):
+    from agents.vec_env import GroupedVecEnv
+
+    env_id = "PneumoActuatorRandomized-v1"
+    return GroupedVecEnv([NativeVecEnv(env_id, n_a, kwargs_a), NativeVecEnv(env_id, n_b, kwargs_b)])
+
+
+def test_grouped_vec_env_steps_each_group_as_its_own_native_env() -> None:
+    """Group j of a GroupedVecEnv seeded s is the NativeVecEnv of its options seeded s + offset,
+    bit for bit, across episode ends; a group differing only in its opening weight has the same
+    trajectories and rewards lower by (w_b - w_a) per opening."""
+    env_id, short = "PneumoActuatorRandomized-v1", {"max_episode_steps": 7}
+    sines = {**short, "reference": {"type": "family_mixture", "names": ["sine"]}}
+    dear = {**sines, "opening_weight": 1.0}
+    grouped = _grouped(short, dear, 2, 2)
+    alone = [NativeVecEnv(env_id, 2, short), NativeVecEnv(env_id, 2, dear)]
+    cheap = NativeVecEnv(env_id, 2, sines)  # group 1 with the default opening weight (0.05)
+    grouped.seed(11)
+    for env, seed in zip((*alone, cheap), (11, 13, 13), strict=True):
+        env.seed(seed)
+    first = grouped.reset()
+    np.testing.assert_array_equal(first, np.concatenate([alone[0].reset(), alone[1].reset()]))
+    np.testing.assert_array_equal(first[2:], cheap.reset())
+    rng = np.random.default_rng(5)
+    dones_seen, openings_seen = 0, 0
+    for _ in range(16):
+        a = rng.uniform(-1, 1, (4, 1)).astype(np.float32)
+        obs, rew, done, infos = grouped.step(a)
+        parts = [alone[0].step(a[:2]), alone[1].step(a[2:])]
+        np.testing.assert_array_equal(obs, np.concatenate([p[0] for p in parts]))
+        np.testing.assert_array_equal(rew, np.concatenate([p[1] for p in parts]))
+        np.testing.assert_array_equal(done, np.concatenate([p[2] for p in parts]))
+        assert [("terminal_observation" in i) for i in infos] == done.tolist()
+        dones_seen += int(done.sum())
+        o_c, r_c, _, _ = cheap.step(a[2:])
+        np.testing.assert_array_equal(obs[2:], o_c)
+        # the info of a step that ends an episode is the next episode's (SAME_STEP autoreset)
+        going = ~done[2:]
+        opened = cheap.last_info["openings"]["supply"] + cheap.last_info["openings"]["exhaust"]
+        openings_seen += int(opened[going].sum())
+        np.testing.assert_allclose(
+            rew[2:][going], (r_c - (1.0 - 0.05) * opened)[going], rtol=0, atol=1e-5
+        )
+    assert dones_seen >= 4 and openings_seen >= 4  # both effects were exercised
+
+
+def test_grouped_vec_env_attributes_and_errors() -> None:
+    grouped = _grouped({"history": 2}, {"history": 2, "opening_weight": 1.0}, 1, 2)
+    assert grouped.num_envs == 3 and grouped.get_attr("num_envs") == [1, 2, 2]
+    assert grouped.get_attr("num_envs", indices=[0, 2]) == [1, 2]
+    assert grouped.env_is_wrapped(gym.Wrapper) == [False] * 3
+    with pytest.raises(AttributeError, match="cannot set"):
+        grouped.set_attr("x", 1)
+    with pytest.raises(ValueError, match=r"group 1's observation_space"):
+        _grouped({"history": 2}, {"history": 3}, 1, 1)
