@@ -9,6 +9,8 @@ appends, before the MLP,
 
     tanh(error_gain · (r − y_k))          k = t, t−1, …, t−h   (h + 1 entries)
     tanh(velocity_gain · (y_k − y_{k+1}))  k = t, …, t−h+1      (h entries)
+    tanh(velocity_gain · (r_k − r_{k+1}))  k = t, …, t−h_r+1    (h_r entries, with the
+                                                                  env's reference_history)
 
 with ``r`` the reference and ``y_k`` the measured positions of the observation (its
 ``position`` and ``position_history``, :class:`~pneumo_env.envs.observation.ObservationLayout`),
@@ -55,20 +57,27 @@ class FeatureConfig:
 
 def feature_maps(
     size: int, position: int, reference: int, history: list[int], error_gain: float,
-    velocity_gain: float,
+    velocity_gain: float, reference_history: list[int] | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
     """``(D, g)`` with ``features = tanh(g ⊙ (D · obs))``: D is (m, size) with entries in
     {−1, 0, 1} (each row one difference, so D · obs is the float32 difference itself, rounded
     once), g the (m,) gains. Rows 0 … h: r − y_k (gain g_e); rows h+1 … 2h: y_k − y_{k+1}
-    (gain g_v)."""
+    (gain g_v); then, with ``reference_history`` (indices of r_{t−1} … r_{t−h_r}), the h_r
+    reference differences r_k − r_{k+1} (gain g_v: the reference moves at the piston's
+    scale)."""
     ys = [int(position), *(int(j) for j in history)]
+    rs = [int(reference), *(int(j) for j in reference_history or ())]
     n = len(ys)
-    d = np.zeros((2 * n - 1, size), np.float32)
-    gains = np.empty(2 * n - 1, np.float32)
+    m = 2 * n - 1 + len(rs) - 1
+    d = np.zeros((m, size), np.float32)
+    gains = np.empty(m, np.float32)
     for k, j in enumerate(ys):
         d[k, int(reference)], d[k, j], gains[k] = 1.0, -1.0, error_gain
     for k in range(n - 1):
         d[n + k, ys[k]], d[n + k, ys[k + 1]], gains[n + k] = 1.0, -1.0, velocity_gain
+    for k in range(len(rs) - 1):
+        row = 2 * n - 1 + k
+        d[row, rs[k]], d[row, rs[k + 1]], gains[row] = 1.0, -1.0, velocity_gain
     return d, gains
 
 
@@ -81,6 +90,8 @@ class ErrorFeatures(BaseFeaturesExtractor):
         reference: index of the reference ``r``.
         history: indices of the position history ``y_{t−1} … y_{t−h}`` (may be empty).
         error_gain, velocity_gain: see :class:`FeatureConfig`.
+        reference_history: indices of the past references ``r_{t−1} … r_{t−h_r}`` (None:
+            no reference features; the models saved before the option load with it).
     """
 
     def __init__(
@@ -91,9 +102,12 @@ class ErrorFeatures(BaseFeaturesExtractor):
         history: list[int],
         error_gain: float,
         velocity_gain: float,
+        reference_history: list[int] | None = None,
     ) -> None:
         size = int(np.prod(observation_space.shape))
-        d, g = feature_maps(size, position, reference, history, error_gain, velocity_gain)
+        d, g = feature_maps(
+            size, position, reference, history, error_gain, velocity_gain, reference_history
+        )
         super().__init__(observation_space, size + g.size)
         self.register_buffer("differences", torch.as_tensor(d))
         self.register_buffer("gains", torch.as_tensor(g))
@@ -115,13 +129,14 @@ def features_policy_kwargs(features: Any, env_kwargs: dict[str, Any]) -> dict[st
     cfg = FeatureConfig.from_dict(features)
     layout = ObservationLayout.from_env_kwargs(env_kwargs)
     hist = layout.position_history
-    return {
-        "features_extractor_class": ErrorFeatures,
-        "features_extractor_kwargs": {
-            "position": layout.position,
-            "reference": layout.reference,
-            "history": list(range(hist.start, hist.stop)),
-            "error_gain": cfg.error_gain,
-            "velocity_gain": cfg.velocity_gain,
-        },
+    kwargs: dict[str, Any] = {
+        "position": layout.position,
+        "reference": layout.reference,
+        "history": list(range(hist.start, hist.stop)),
+        "error_gain": cfg.error_gain,
+        "velocity_gain": cfg.velocity_gain,
     }
+    if layout.reference_history:
+        refs = layout.reference_history_slice
+        kwargs["reference_history"] = list(range(refs.start, refs.stop))
+    return {"features_extractor_class": ErrorFeatures, "features_extractor_kwargs": kwargs}

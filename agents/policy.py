@@ -29,7 +29,13 @@ import numpy as np
 
 from agents.catalog import AgentFiles, locate
 
-POLICY_ENV_KWARGS = ("action_mode", "include_coil_resistance", "history", "privileged")
+POLICY_ENV_KWARGS = (
+    "action_mode",
+    "include_coil_resistance",
+    "history",
+    "privileged",
+    "reference_history",
+)
 """Env options a trained policy needs (what it observes and how it acts). The rest of its
 training env (reference, episode length, randomisation, reward) belongs to the scenario."""
 

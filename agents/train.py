@@ -132,6 +132,11 @@ class TrainConfig:
     envs, so the reward can price openings per reference family). Sub-envs are numbered
     group after group and seeded ``seed``, ``seed + 1``, ... across them. None: every sub-env
     has ``env_kwargs``."""
+    init_widen: bool = False
+    """With ``init_from`` (PPO): the env observes entries the saved model did not (new trailing
+    ones, e.g. ``env_kwargs.reference_history``); the saved network is widened with zero
+    weights for them (:mod:`agents.widen`), so training starts from the same policy and value.
+    The optimiser starts afresh."""
     residual: dict[str, Any] | None = None
     """Residual RL (:mod:`agents.residual`): ``{"base": name, "scale": s}`` trains a correction
     on top of that controller, in training and in evaluation; None: the agent acts alone."""
@@ -161,6 +166,9 @@ class TrainConfig:
             check_str(o, "init_from", self.init_from)
             if not Path(self.init_from).is_file():
                 raise UserError(f"TrainConfig.init_from={self.init_from!r}: no such model file")
+        check_bool(o, "init_widen", self.init_widen)
+        if self.init_widen and (self.init_from is None or self.algo != "ppo"):
+            raise UserError("TrainConfig.init_widen needs init_from and algo='ppo'")
         if self.init_log_std is not None:
             if self.init_from is None or self.algo != "ppo":
                 raise UserError("TrainConfig.init_log_std needs init_from and algo='ppo'")
@@ -463,7 +471,26 @@ def train(cfg: TrainConfig) -> Path:
         policy = AsymmetricPolicy
         size = int(venv.observation_space.shape[0])  # the residual wrapper appends entries
         policy_kwargs["actor_mask"] = actor_mask(cfg.env_kwargs, size).tolist()
-    if cfg.init_from is not None:
+    if cfg.init_from is not None and cfg.init_widen:
+        from agents.widen import widened_model
+        from pneumo_env.envs.observation import ObservationLayout
+
+        refs = ObservationLayout.from_env_kwargs(cfg.env_kwargs).reference_history_slice
+        model = widened_model(
+            cfg.init_from,
+            algo_cls,
+            venv,
+            reference_history=list(range(refs.start, refs.stop)),
+            seed=cfg.seed,
+            device="cpu",
+            verbose=0,
+            tensorboard_log=str(run_dir / "tb"),
+            **sb3_algo_kwargs(cfg),
+        )
+        if cfg.init_log_std is not None:
+            with torch.no_grad():
+                model.policy.log_std.fill_(cfg.init_log_std)
+    elif cfg.init_from is not None:
         model = algo_cls.load(
             cfg.init_from,
             env=venv,

@@ -83,6 +83,7 @@ class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
     | 7 (privileged)     | (P − P_atm)/(P_sup − P_atm), true position, piston  | see below    |
     |                    | velocity [stroke/period], supply and exhaust lift   |       |      |
     |                    | [plunger stroke], supply and exhaust current [V/R_0]|       |      |
+    | reference_history  | references of steps t−1 … t−reference_history       | 0     | 1    |
 
     The coil-resistance pair comes with ``include_coil_resistance=True``; the 7 privileged
     entries with ``privileged=True``. Privileged bounds: pressure [-0.5, 1.5], position
@@ -139,7 +140,8 @@ class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
     * ``initial_position``: (low, high) of the start position [fraction of stroke] ((0, 1)).
     * ``action_mode``: ``"signed"`` or ``"two_channel"``.
     * ``sensor_noise_std``, ``quantization_step``: position sensor [fraction of stroke] (0).
-    * ``include_coil_resistance``, ``history``, ``privileged``: observation options.
+    * ``include_coil_resistance``, ``history``, ``privileged``, ``reference_history``:
+      observation options.
     * ``error_weight``, ``opening_weight``, ``duty_weight``, ``squared_error``: reward.
     * ``render_mode``: ``None``, ``"rgb_array"`` or ``"human"``.
 

@@ -56,7 +56,9 @@ class EpisodeEngine:
             self.action_space = spaces.Box(-1.0, 1.0, (1,), np.float32)
         else:
             self.action_space = spaces.Box(0.0, 1.0, (2,), np.float32)
-        self.layout = ObservationLayout(a, o.include_coil_resistance, o.history, o.privileged)
+        self.layout = ObservationLayout(
+            a, o.include_coil_resistance, o.history, o.privileged, o.reference_history
+        )
         low, high = self.layout.bounds(self.action_space.low, self.action_space.high)
         self.observation_space = spaces.Box(low, high, dtype=np.float32)
         self.period_s = self.base_params.period_s

@@ -61,13 +61,15 @@ O_HISTORY = 4
 O_ACT_HISTORY = 5
 O_PRIVILEGED = 6
 O_HAS_PRIVILEGED = 7
-O_SIZE = 8
+O_REF_HISTORY = 8
+O_N_REF_HISTORY = 9
+O_SIZE = 10
 # ... then where the bound vectors start in cfg
-O_OBS_LOW = 9
-O_OBS_HIGH = 10
-O_ACT_LOW = 11
-O_ACT_HIGH = 12
-N_OFF = 13
+O_OBS_LOW = 11
+O_OBS_HIGH = 12
+O_ACT_LOW = 13
+O_ACT_HIGH = 14
+N_OFF = 15
 
 # privileged-constant slots (observation.privileged_constants), relative to C_PRIVILEGED
 _P_ATM, _P_SPAN, _STROKE, _PERIOD, _SUP_STROKE, _EXH_STROKE, _I_SUP, _I_EXH = range(8)
@@ -122,7 +124,9 @@ def write_observation(i, ys, refs, ep, ints, hist, cfg, off, obs):
     a = off[O_ACTION_DIM]
     h = off[O_HISTORY]
     buf = np.empty(d)
-    ref = refs[i, min(ints[i, I_STEP], refs.shape[1] - 1)]
+    k = ints[i, I_STEP]
+    last = refs.shape[1] - 1
+    ref = refs[i, min(k, last)]
     m = ep[i, EP_MEASURED]
     buf[0] = m
     buf[1] = ref
@@ -147,6 +151,8 @@ def write_observation(i, ys, refs, ep, ints, hist, cfg, off, obs):
         buf[s + 4] = y[PRIVILEGED_STATES[4]] / cfg[c + _EXH_STROKE]
         buf[s + 5] = y[PRIVILEGED_STATES[5]] / cfg[c + _I_SUP]
         buf[s + 6] = y[PRIVILEGED_STATES[6]] / cfg[c + _I_EXH]
+    for j in range(off[O_N_REF_HISTORY]):  # r_{t-1} ... r_{t-h_r}; before t = 0: r_0
+        buf[off[O_REF_HISTORY] + j] = refs[i, min(max(k - 1 - j, 0), last)]
     lo = off[O_OBS_LOW]
     hi = off[O_OBS_HIGH]
     for j in range(d):

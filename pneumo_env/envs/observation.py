@@ -16,6 +16,7 @@ slice                      size                    entry
 ``position_history``       history                 measured positions of steps t−1 … t−h
 ``action_history``         history · action_dim    actions of steps t−2 … t−h−1
 ``privileged``             7 (option)              true plant states (see below)
+``reference_history``      reference_history       references of steps t−1 … t−h_r (option)
 =========================  ======================  ==========================================
 
 Privileged entries (for an asymmetric critic): (P − P_atm)/(P_sup − P_atm), true position
@@ -61,12 +62,16 @@ class ObservationLayout:
         include_coil_resistance: the coil-resistance pair is observed.
         history: number of past measured positions (and actions) observed.
         privileged: the 7 true plant states are observed.
+        reference_history: number of past references observed (the ECU knows the set-points
+            it was given; on a moving reference they tell its rate, which the present
+            reference and the position history do not).
     """
 
     action_dim: int = 1
     include_coil_resistance: bool = False
     history: int = 0
     privileged: bool = False
+    reference_history: int = 0
 
     def __post_init__(self) -> None:
         if self.action_dim not in (1, 2):
@@ -80,6 +85,7 @@ class ObservationLayout:
             include_coil_resistance=bool(kwargs.get("include_coil_resistance", False)),
             history=int(kwargs.get("history", 0)),
             privileged=bool(kwargs.get("privileged", False)),
+            reference_history=int(kwargs.get("reference_history", 0)),
         )
 
     # ------------------------------------------------------------------ slices
@@ -120,8 +126,13 @@ class ObservationLayout:
         return slice(start, start + (len(PRIVILEGED_NAMES) if self.privileged else 0))
 
     @property
+    def reference_history_slice(self) -> slice:
+        start = self.privileged_states.stop
+        return slice(start, start + self.reference_history)
+
+    @property
     def size(self) -> int:
-        return self.privileged_states.stop
+        return self.reference_history_slice.stop
 
     # ------------------------------------------------------------------ bounds
     def bounds(self, action_low: Any, action_high: Any) -> tuple[np.ndarray, np.ndarray]:
@@ -138,6 +149,7 @@ class ObservationLayout:
         high[self.action_history] = np.tile(action_high, self.history)
         low[self.privileged_states] = PRIVILEGED_LOW if self.privileged else ()
         high[self.privileged_states] = PRIVILEGED_HIGH if self.privileged else ()
+        low[self.reference_history_slice], high[self.reference_history_slice] = REFERENCE_BOUNDS
         return low.astype(np.float32), high.astype(np.float32)
 
     def offsets(self) -> np.ndarray:
@@ -152,6 +164,8 @@ class ObservationLayout:
                 self.action_history.start,
                 self.privileged_states.start,
                 1 if self.privileged else 0,
+                self.reference_history_slice.start,
+                self.reference_history,
                 self.size,
             ],
             dtype=np.int64,

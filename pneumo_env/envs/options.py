@@ -109,6 +109,9 @@ class EnvOptions:
     """Past measured positions and actions observed [steps]."""
     privileged: bool = False
     """Observe the 7 true plant states (for an asymmetric critic)."""
+    reference_history: int = 0
+    """Past references observed [steps] (r_{t−1} … r_{t−h_r}; their differences are the
+    reference's rate)."""
     error_weight: float = 1.0
     """w_err of the reward (:mod:`pneumo_env.reward`)."""
     opening_weight: float = 0.05
@@ -145,6 +148,11 @@ class EnvOptions:
         for name in ("include_coil_resistance", "privileged", "squared_error"):
             set_(self, name, _bool(name, getattr(self, name)))
         set_(self, "history", _int("history", self.history, 0, MAX_HISTORY))
+        set_(
+            self,
+            "reference_history",
+            _int("reference_history", self.reference_history, 0, MAX_HISTORY),
+        )
         for name in ("error_weight", "opening_weight", "duty_weight"):
             set_(self, name, _float(name, getattr(self, name), 0.0, math.inf))
         _ = self.weights  # RewardWeights validates the weights' range

@@ -84,3 +84,27 @@ def test_exported_actor_and_onnx_agree_with_the_policy_to_1e5(tmp_path):
     again = PPO.load(tmp_path / "m.zip", device="cpu")
     assert isinstance(again.policy.features_extractor, ErrorFeatures)
     np.testing.assert_array_equal(again.predict(obs, deterministic=True)[0], want)
+
+
+def test_reference_history_adds_the_magnified_reference_differences():
+    """With reference_history 2: r_t = 0.50, r_{t-1} = 0.49, r_{t-2} = 0.49 read
+    tanh(50 · 0.01) and 0 after the error and position features (gain g_v); 1e-6."""
+    kw = {**KW, "reference_history": 2}
+    env = gym.make("PneumoActuatorRandomized-v1", **kw)
+    pk = features_policy_kwargs({"error_gain": 100.0, "velocity_gain": 50.0}, kw)
+    layout = ObservationLayout.from_env_kwargs(kw)
+    assert pk["features_extractor_kwargs"]["reference_history"] == [
+        layout.size - 2,
+        layout.size - 1,
+    ]
+    ext = pk["features_extractor_class"](env.observation_space, **pk["features_extractor_kwargs"])
+    obs = np.zeros(env.observation_space.shape, np.float32)
+    obs[layout.position], obs[layout.reference] = 0.49, 0.50
+    obs[layout.position_history] = [0.48, 0.47, 0.47]
+    obs[layout.reference_history_slice] = [0.49, 0.49]
+    out = ext(torch.as_tensor(obs[None])).numpy()[0]
+    assert out.size == layout.size + 4 + 3 + 2
+    expected = np.tanh([1.0, 2.0, 3.0, 3.0, 0.5, 0.5, 0.0, 0.5, 0.0])
+    np.testing.assert_allclose(out[layout.size :], expected, atol=1e-6)
+    # without the option the extractor is the one saved before it existed
+    assert "reference_history" not in features_policy_kwargs({}, KW)["features_extractor_kwargs"]

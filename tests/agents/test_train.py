@@ -154,6 +154,11 @@ METHODS = {
     "native_vec_env": {"vec_env": "native"},
     "env_groups_native": {"vec_env": "native", "env_groups": _GROUPS},
     "env_groups_dummy": {"vec_env": "dummy", "env_groups": _GROUPS},
+    "reference_history": {
+        "vec_env": "native",
+        "env_kwargs": {"history": 2, "reference_history": 3},
+        "eval_env_kwargs": {"history": 2, "reference_history": 3},
+    },
     "recurrent_ppo": {"algo": "recurrent_ppo"},
     "asymmetric_critic": {
         "asymmetric_critic": True,
@@ -190,6 +195,9 @@ def test_short_run_of_each_method_saves_loads_and_reproduces(method, tmp_path):
     actions = []
     for folder in (run, run, twin):
         policy = load_agent(str(folder))
+        for key in ("history", "reference_history"):  # the loader builds what it observes
+            if key in kwargs:
+                assert policy.env_kwargs[key] == kwargs[key]
         env = gym.make("PneumoActuatorRandomized-v1", **kwargs)
         policy.bind(env)
         policy.reset()
@@ -241,6 +249,39 @@ def test_init_from_continues_a_saved_model(tmp_path):
     assert np.max(np.abs(a - b)) < 0.5  # ... a small step away from it, not a fresh network
     with pytest.raises(ValueError, match="init_from"):
         _method(tmp_path, "bad", init_from=str(tmp_path / "missing.zip"))
+
+
+def test_init_widen_continues_a_saved_model_on_a_wider_observation(tmp_path):
+    """A model trained without the past references continues with 3 of them: the run's
+    first evaluation (before any update) equals the saved model's on the same episodes to
+    1 % (not bit for bit: the wider float32 sums differ by ~1e-7 in the action, and an on/off
+    valve turns that into a slightly different pulse now and then; open loop the two agree to
+    1e-6, tests/agents/test_widen.py), the saved result observes 3 more entries, and it kept
+    training (its actions moved)."""
+    from stable_baselines3 import PPO
+
+    first = train(_method(tmp_path, "first"))
+    wide = {"reference_history": 3}
+    cfg = _method(
+        tmp_path, "wide", init_from=str(first / "model.zip"), init_widen=True,
+        env_kwargs=wide, eval_env_kwargs=wide,
+    )  # fmt: skip
+    run = train(cfg)
+    curve_first = (first / "learning_curve.csv").read_text().splitlines()
+    curve_wide = (run / "learning_curve.csv").read_text().splitlines()
+    last_of_first = curve_first[-1].split(",")
+    first_of_wide = curve_wide[1].split(",")
+    for col in (2, 4, 5):  # return_mean, error_weighted_mean, openings_mean
+        assert float(first_of_wide[col]) == pytest.approx(float(last_of_first[col]), rel=1e-2)
+    old = PPO.load(first / "model.zip", device="cpu")
+    new = PPO.load(run / "model.zip", device="cpu")
+    assert new.observation_space.shape[0] == old.observation_space.shape[0] + 3
+    obs = np.random.default_rng(1).uniform(0.0, 1.0, (32, 7)).astype(np.float32)
+    a = old.predict(obs[:, :4], deterministic=True)[0]
+    b = new.predict(obs, deterministic=True)[0]
+    assert not np.array_equal(a, b) and np.max(np.abs(a - b)) < 0.5
+    with pytest.raises(ValueError, match="init_widen needs init_from"):
+        _method(tmp_path, "bad", init_widen=True)
 
 
 def test_init_log_std_resets_the_exploration_noise_of_a_loaded_model(tmp_path):

@@ -189,6 +189,26 @@ def test_layout_position_history_indexes_the_previous_measured_position(kw) -> N
         assert obs[start] == prev  # the noisy measurement of step t-1, bit for bit
 
 
+def test_reference_history_holds_the_past_references() -> None:
+    """On a ramp reference r_k = 0.1 + 0.01 k the entries are r_{t-1} ... r_{t-3}, the first
+    ones padded with r_0 before the episode's start; they come after every other entry
+    (privileged included), bounded to [0, 1]; float32 of the float64 reference (1e-7)."""
+    ref = 0.1 + 0.01 * np.arange(20)
+    env = PneumoActuatorEnv(history=2, privileged=True, reference_history=3)
+    layout = env.observation_layout
+    assert layout.reference_history_slice == slice(layout.size - 3, layout.size)
+    assert layout.reference_history_slice.start == layout.privileged_states.stop
+    np.testing.assert_array_equal(env.observation_space.low[-3:], 0.0)
+    np.testing.assert_array_equal(env.observation_space.high[-3:], 1.0)
+    obs, _ = env.reset(seed=0, options={"reference": ref})
+    np.testing.assert_allclose(obs[-3:], [0.1, 0.1, 0.1], atol=1e-7)
+    for t in range(1, 6):
+        obs, *_ = env.step(np.zeros(1, np.float32))
+        assert obs[layout.reference] == pytest.approx(ref[t], abs=1e-7)
+        expected = [ref[max(t - j, 0)] for j in (1, 2, 3)]
+        np.testing.assert_allclose(obs[-3:], expected, atol=1e-7)
+
+
 def test_reset_options() -> None:
     env = PneumoActuatorEnv()
     obs, _ = env.reset(seed=0, options={"initial_position": 0.25, "reference": [0.6] * 10})
@@ -202,6 +222,7 @@ def test_reset_options() -> None:
     [
         ({"action_mode": "fancy"}, "action_mode"),
         ({"history": -1}, "history"),
+        ({"reference_history": 1001}, "reference_history"),
         ({"initial_position": (0.8, 0.2)}, "initial_position"),
         ({"sensor_noise_std": -0.1}, "sensor_noise_std"),
         ({"opening_weight": -1.0}, "opening_weight"),

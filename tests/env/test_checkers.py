@@ -36,6 +36,7 @@ def test_gymnasium_check_env_options(strict_warnings: None) -> None:
 OPTION_SETS = [
     {},
     {"history": 3, "include_coil_resistance": True, "privileged": True},
+    {"reference_history": 4, "history": 1},
     {"sensor_noise_std": 0.01, "quantization_step": 0.001, "squared_error": True},
     {"action_mode": "two_channel", "history": 2},
 ]

@@ -109,6 +109,7 @@ def _assert_same_info(a: dict, b: dict) -> None:
                 "history": 3,
                 "privileged": True,
                 "include_coil_resistance": True,
+                "reference_history": 2,
                 "sensor_noise_std": 0.02,
                 "quantization_step": 0.002,
             },
