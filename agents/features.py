@@ -11,6 +11,9 @@ appends, before the MLP,
     tanh(velocity_gain · (y_k − y_{k+1}))  k = t, …, t−h+1      (h entries)
     tanh(velocity_gain · (r_k − r_{k+1}))  k = t, …, t−h_r+1    (h_r entries, with the
                                                                   env's reference_history)
+    tanh(error_gain · (r − x)), tanh(velocity_gain · v)          (2 entries, with the env's
+                                                                  privileged states: true
+                                                                  position x, velocity v)
 
 with ``r`` the reference and ``y_k`` the measured positions of the observation (its
 ``position`` and ``position_history``, :class:`~pneumo_env.envs.observation.ObservationLayout`),
@@ -58,17 +61,19 @@ class FeatureConfig:
 def feature_maps(
     size: int, position: int, reference: int, history: list[int], error_gain: float,
     velocity_gain: float, reference_history: list[int] | None = None,
+    privileged: list[int] | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
     """``(D, g)`` with ``features = tanh(g ⊙ (D · obs))``: D is (m, size) with entries in
     {−1, 0, 1} (each row one difference, so D · obs is the float32 difference itself, rounded
     once), g the (m,) gains. Rows 0 … h: r − y_k (gain g_e); rows h+1 … 2h: y_k − y_{k+1}
     (gain g_v); then, with ``reference_history`` (indices of r_{t−1} … r_{t−h_r}), the h_r
     reference differences r_k − r_{k+1} (gain g_v: the reference moves at the piston's
-    scale)."""
+    scale); then, with ``privileged`` (indices of the true position and of the piston
+    velocity [stroke/period]), r − x (gain g_e) and v (gain g_v)."""
     ys = [int(position), *(int(j) for j in history)]
     rs = [int(reference), *(int(j) for j in reference_history or ())]
     n = len(ys)
-    m = 2 * n - 1 + len(rs) - 1
+    m = 2 * n - 1 + len(rs) - 1 + (2 if privileged else 0)
     d = np.zeros((m, size), np.float32)
     gains = np.empty(m, np.float32)
     for k, j in enumerate(ys):
@@ -78,6 +83,10 @@ def feature_maps(
     for k in range(len(rs) - 1):
         row = 2 * n - 1 + k
         d[row, rs[k]], d[row, rs[k + 1]], gains[row] = 1.0, -1.0, velocity_gain
+    if privileged:
+        x, v = (int(j) for j in privileged)
+        d[m - 2, int(reference)], d[m - 2, x], gains[m - 2] = 1.0, -1.0, error_gain
+        d[m - 1, v], gains[m - 1] = 1.0, velocity_gain
     return d, gains
 
 
@@ -92,6 +101,7 @@ class ErrorFeatures(BaseFeaturesExtractor):
         error_gain, velocity_gain: see :class:`FeatureConfig`.
         reference_history: indices of the past references ``r_{t−1} … r_{t−h_r}`` (None:
             no reference features; the models saved before the option load with it).
+        privileged: indices of the true position and the piston velocity (None: none).
     """
 
     def __init__(
@@ -103,11 +113,13 @@ class ErrorFeatures(BaseFeaturesExtractor):
         error_gain: float,
         velocity_gain: float,
         reference_history: list[int] | None = None,
+        privileged: list[int] | None = None,
     ) -> None:
         size = int(np.prod(observation_space.shape))
         d, g = feature_maps(
-            size, position, reference, history, error_gain, velocity_gain, reference_history
-        )
+            size, position, reference, history, error_gain, velocity_gain, reference_history,
+            privileged,
+        )  # fmt: skip
         super().__init__(observation_space, size + g.size)
         self.register_buffer("differences", torch.as_tensor(d))
         self.register_buffer("gains", torch.as_tensor(g))
@@ -139,4 +151,7 @@ def features_policy_kwargs(features: Any, env_kwargs: dict[str, Any]) -> dict[st
     if layout.reference_history:
         refs = layout.reference_history_slice
         kwargs["reference_history"] = list(range(refs.start, refs.stop))
+    if layout.privileged:  # PRIVILEGED_NAMES: pressure, true_position, piston_velocity, ...
+        start = layout.privileged_states.start
+        kwargs["privileged"] = [start + 1, start + 2]
     return {"features_extractor_class": ErrorFeatures, "features_extractor_kwargs": kwargs}

@@ -108,3 +108,20 @@ def test_reference_history_adds_the_magnified_reference_differences():
     np.testing.assert_allclose(out[layout.size :], expected, atol=1e-6)
     # without the option the extractor is the one saved before it existed
     assert "reference_history" not in features_policy_kwargs({}, KW)["features_extractor_kwargs"]
+
+
+def test_privileged_states_add_the_true_error_and_the_velocity():
+    """With privileged states (a diagnostic student): r = 0.50, true position 0.49, velocity
+    0.002 stroke/period read tanh(100 · 0.01) and tanh(50 · 0.002) as the last two features."""
+    kw = {**KW, "privileged": True}
+    env = gym.make("PneumoActuatorRandomized-v1", **kw)
+    pk = features_policy_kwargs({"error_gain": 100.0, "velocity_gain": 50.0}, kw)
+    layout = ObservationLayout.from_env_kwargs(kw)
+    ext = pk["features_extractor_class"](env.observation_space, **pk["features_extractor_kwargs"])
+    obs = np.zeros(env.observation_space.shape, np.float32)
+    obs[layout.reference] = 0.50
+    start = layout.privileged_states.start
+    obs[start + 1], obs[start + 2] = 0.49, 0.002
+    out = ext(torch.as_tensor(obs[None])).numpy()[0]
+    assert out.size == layout.size + 4 + 3 + 2
+    np.testing.assert_allclose(out[-2:], np.tanh([1.0, 0.1]), atol=1e-6)
