@@ -76,6 +76,8 @@ from baselines.lookahead import choose_parallel, choose_serial
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
 
+PLAN_ON = ("true", "nominal")
+
 
 @dataclass(frozen=True, slots=True)
 class OracleConfig:
@@ -93,6 +95,10 @@ class OracleConfig:
     """``(lo, hi, step)``: also try ±lo, ±(lo + step), …, ±hi [-] (empty: off). The valves
     open only above ≈ 0.2-0.3 duty, so where the piston's response is steepest the default
     0.05 grid is coarse; ``(0.15, 0.40, 0.01)`` adds 40 candidates there."""
+    plan_on: str = "true"
+    """The parameters it plans with: ``"true"`` (the episode's randomised plant) or
+    ``"nominal"`` (the env's base parameters, the centre of its randomisation, with the true
+    state still: a diagnostic of what knowing the plant's parameters is worth)."""
 
     def __post_init__(self) -> None:
         o = "OracleConfig"
@@ -103,6 +109,8 @@ class OracleConfig:
         check_field(o, "horizon", self.horizon, 1, 1000)
         check_field(o, "hold_periods", self.hold_periods, 1, self.horizon)
         check_field(o, "opening_weight", self.opening_weight, 0.0, 1e6)
+        if self.plan_on not in PLAN_ON:
+            raise ValueError(f"{o}.plan_on={self.plan_on!r} must be one of {PLAN_ON}")
         if self.fine_band:
             if len(self.fine_band) != 3:
                 raise ValueError(
@@ -161,7 +169,8 @@ class OracleController(ClassicController):
         """The PlantParams each row of ``_ps`` came from (converted once, not every step)."""
 
     def observe(self, env: Any, info: dict[str, Any]) -> None:
-        """Take the true states from ``info["state"]`` and the parameters from ``env``.
+        """Take the true states from ``info["state"]`` and the parameters from ``env``
+        (``env.params``; with ``plan_on="nominal"`` its ``base_params``).
 
         Raises:
             ValueError: the env's parameter list does not have one entry per state.
@@ -170,7 +179,10 @@ class OracleController(ClassicController):
         columns = [np.asarray(state[name], dtype=np.float64).reshape(-1) for name in L.STATE_NAMES]
         self._states = np.ascontiguousarray(np.stack(columns, axis=1))
         n = self._states.shape[0]
-        params = getattr(getattr(env, "unwrapped", env), "params", None)
+        base = getattr(env, "unwrapped", env)
+        params = getattr(base, "params", None)
+        if self.config.plan_on == "nominal":
+            params = getattr(base, "base_params", None)
         if isinstance(params, PlantParams):
             sources: Sequence[Any] = [params] * n
         elif isinstance(params, (list, tuple)) and all(isinstance(q, PlantParams) for q in params):

@@ -270,6 +270,31 @@ def test_observe_converts_each_sub_envs_parameters_once() -> None:
     env.close()
 
 
+def test_plan_on_nominal_plans_with_the_base_parameters_and_the_true_state() -> None:
+    """plan_on="nominal": every row plans on the env's base (unrandomised) parameters while
+    reading each row's true state; on the randomised plant its choices then differ from the
+    true-plant oracle's in some period (same states, other model), and a bad value is named."""
+    from baselines.oracle import OracleConfig
+
+    env = gym.make_vec("PneumoActuatorRandomized-v1", num_envs=2)
+    true, nominal = OracleController(), OracleController(OracleConfig(plan_on="nominal"))
+    obs, info = env.reset(seed=0)
+    differ = 0
+    for _ in range(40):
+        for o in (true, nominal):
+            o.observe(env, info)
+        for i in range(2):
+            assert np.array_equal(nominal._ps[i], env.unwrapped.base_params.to_array())
+        np.testing.assert_array_equal(nominal._states, true._states)
+        a_true, a_nom = true.predict(obs)[0], nominal.predict(obs)[0]
+        differ += int(np.any(a_true != a_nom))
+        obs, _, _, _, info = env.step(a_true)
+    assert differ > 0
+    env.close()
+    with pytest.raises(ValueError, match="plan_on='estimated'"):
+        OracleConfig(plan_on="estimated")
+
+
 def test_observe_without_parameters_keeps_the_constructors() -> None:
     params = PlantParams()
     oracle = OracleController(params=params)
