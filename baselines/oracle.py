@@ -64,6 +64,7 @@ per plant state.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -76,7 +77,7 @@ from baselines.lookahead import choose_parallel, choose_serial
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
 
-PLAN_ON = ("true", "nominal")
+PLAN_ON = ("true", "nominal", "coils")
 
 
 @dataclass(frozen=True, slots=True)
@@ -96,9 +97,11 @@ class OracleConfig:
     open only above ≈ 0.2-0.3 duty, so where the piston's response is steepest the default
     0.05 grid is coarse; ``(0.15, 0.40, 0.01)`` adds 40 candidates there."""
     plan_on: str = "true"
-    """The parameters it plans with: ``"true"`` (the episode's randomised plant) or
+    """The parameters it plans with: ``"true"`` (the episode's randomised plant),
     ``"nominal"`` (the env's base parameters, the centre of its randomisation, with the true
-    state still: a diagnostic of what knowing the plant's parameters is worth)."""
+    state still: a diagnostic of what knowing the plant's parameters is worth) or ``"coils"``
+    (the base parameters with each coil's true temperature and R_0: what the ECU's
+    coil-resistance measurement (5.2) tells it, the rest nominal)."""
 
     def __post_init__(self) -> None:
         o = "OracleConfig"
@@ -167,6 +170,8 @@ class OracleController(ClassicController):
         """(n, N_PARAMS) each row's parameter vector."""
         self._sources: list[Any] = [self._default_params]
         """The PlantParams each row of ``_ps`` came from (converted once, not every step)."""
+        self._coil_cache: dict[int, tuple[Any, Any, PlantParams]] = {}
+        """``plan_on="coils"``: id(true parameters) -> (true, base, planned parameters)."""
 
     def observe(self, env: Any, info: dict[str, Any]) -> None:
         """Take the true states from ``info["state"]`` and the parameters from ``env``
@@ -181,8 +186,8 @@ class OracleController(ClassicController):
         n = self._states.shape[0]
         base = getattr(env, "unwrapped", env)
         params = getattr(base, "params", None)
-        if self.config.plan_on == "nominal":
-            params = getattr(base, "base_params", None)
+        if self.config.plan_on != "true" and getattr(base, "base_params", None) is not None:
+            params = self._planned(params, base.base_params)
         if isinstance(params, PlantParams):
             sources: Sequence[Any] = [params] * n
         elif isinstance(params, (list, tuple)) and all(isinstance(q, PlantParams) for q in params):
@@ -193,6 +198,31 @@ class OracleController(ClassicController):
             sources = [self._sources[i] if i < len(self._sources) else self._default_params
                        for i in range(n)]  # fmt: skip
         self._set_params(sources)
+
+    def _planned(self, params: Any, base: PlantParams) -> Any:
+        """The parameters ``plan_on`` plans with, for one PlantParams or a list of them."""
+        if self.config.plan_on == "nominal":
+            return base
+        if isinstance(params, (list, tuple)):
+            return [self._planned(q, base) for q in params]
+        if not isinstance(params, PlantParams):
+            return params
+        hit = self._coil_cache.get(id(params))
+        if hit is not None and hit[0] is params and hit[1] is base:
+            return hit[2]
+        valves = {
+            name: dataclasses.replace(
+                getattr(base, name),
+                coil_temperature_k=getattr(params, name).coil_temperature_k,
+                coil_resistance_ohm=getattr(params, name).coil_resistance_ohm,
+            )
+            for name in ("supply", "exhaust")
+        }
+        planned = dataclasses.replace(base, **valves)
+        if len(self._coil_cache) > 4096:  # one entry per episode's plant; keep it bounded
+            self._coil_cache.clear()
+        self._coil_cache[id(params)] = (params, base, planned)
+        return planned
 
     def _set_params(self, sources: Sequence[Any]) -> None:
         n = len(sources)

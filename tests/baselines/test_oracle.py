@@ -295,6 +295,38 @@ def test_plan_on_nominal_plans_with_the_base_parameters_and_the_true_state() -> 
         OracleConfig(plan_on="estimated")
 
 
+def test_plan_on_coils_plans_with_the_true_coils_and_the_base_rest() -> None:
+    """plan_on="coils": each row plans on the base parameters with its own plant's coil
+    temperatures and R_0 (what the resistance measurement gives), converted once per plant."""
+    import dataclasses
+
+    from baselines.oracle import OracleConfig
+
+    env = gym.make_vec("PneumoActuatorRandomized-v1", num_envs=2)
+    oracle = OracleController(OracleConfig(plan_on="coils"))
+    _, info = env.reset(seed=3)
+    oracle.observe(env, info)
+    base = env.unwrapped.base_params
+    for i, true in enumerate(env.params):
+        expected = dataclasses.replace(
+            base,
+            supply=dataclasses.replace(
+                base.supply, coil_temperature_k=true.supply.coil_temperature_k,
+                coil_resistance_ohm=true.supply.coil_resistance_ohm,
+            ),
+            exhaust=dataclasses.replace(
+                base.exhaust, coil_temperature_k=true.exhaust.coil_temperature_k,
+                coil_resistance_ohm=true.exhaust.coil_resistance_ohm,
+            ),
+        )  # fmt: skip
+        assert np.array_equal(oracle._ps[i], expected.to_array())
+        assert not np.array_equal(oracle._ps[i], true.to_array())  # the rest stays nominal
+    sources = list(oracle._sources)
+    oracle.observe(env, info)
+    assert all(a is b for a, b in zip(sources, oracle._sources, strict=True))  # cached
+    env.close()
+
+
 def test_observe_without_parameters_keeps_the_constructors() -> None:
     params = PlantParams()
     oracle = OracleController(params=params)
