@@ -487,9 +487,6 @@ def train(cfg: TrainConfig) -> Path:
             tensorboard_log=str(run_dir / "tb"),
             **sb3_algo_kwargs(cfg),
         )
-        if cfg.init_log_std is not None:
-            with torch.no_grad():
-                model.policy.log_std.fill_(cfg.init_log_std)
     elif cfg.init_from is not None:
         model = algo_cls.load(
             cfg.init_from,
@@ -499,13 +496,11 @@ def train(cfg: TrainConfig) -> Path:
             tensorboard_log=str(run_dir / "tb"),
             custom_objects=sb3_algo_kwargs(cfg),
         )
-        if cfg.init_log_std is not None:
-            import torch
-
-            with torch.no_grad():
-                model.policy.log_std.fill_(cfg.init_log_std)
     else:
         model = None
+    if model is not None and cfg.init_log_std is not None:
+        with torch.no_grad():
+            model.policy.log_std.fill_(cfg.init_log_std)
     model = model or algo_cls(
         policy,
         venv,

@@ -175,7 +175,8 @@ class OracleController(ClassicController):
 
     def observe(self, env: Any, info: dict[str, Any]) -> None:
         """Take the true states from ``info["state"]`` and the parameters from ``env``
-        (``env.params``; with ``plan_on="nominal"`` its ``base_params``).
+        (``env.params``; with ``plan_on`` ``"nominal"`` or ``"coils"``, parameters made from
+        its ``base_params``, :meth:`_planned`).
 
         Raises:
             ValueError: the env's parameter list does not have one entry per state.

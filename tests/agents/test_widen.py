@@ -64,9 +64,13 @@ def test_widened_model_computes_the_saved_policy_and_value(tmp_path, features):
         assert fx.features_dim == old.policy.features_extractor.features_dim + 4 + 4
     else:
         assert new.policy.features_dim == old.policy.features_dim + 4
-    # the new inputs do get gradients: training can learn to use them
+    # the weights reading the new raw entries start at zero, and they are trainable: a loss on
+    # the output gives them a gradient, so training can learn to use the new inputs
     first = new.policy.mlp_extractor.policy_net[0].weight
     assert torch.all(first[:, size : size + 4] == 0)
+    mean = new.policy.get_distribution(torch.as_tensor(obs)).distribution.mean
+    mean.sum().backward()
+    assert first.grad is not None and torch.any(first.grad[:, size : size + 4] != 0)
 
 
 def test_widening_onto_an_observation_that_does_not_extend_the_saved_one_is_refused(tmp_path):
