@@ -136,7 +136,7 @@ def features_policy_kwargs(features: Any, env_kwargs: dict[str, Any]) -> dict[st
         features: a :class:`FeatureConfig` mapping (``error_gain``, ``velocity_gain``).
         env_kwargs: the env's options (they fix the observation layout).
     """
-    from pneumo_env.envs.observation import ObservationLayout
+    from pneumo_env.envs.observation import PRIVILEGED_NAMES, ObservationLayout
 
     cfg = FeatureConfig.from_dict(features)
     layout = ObservationLayout.from_env_kwargs(env_kwargs)
@@ -151,7 +151,9 @@ def features_policy_kwargs(features: Any, env_kwargs: dict[str, Any]) -> dict[st
     if layout.reference_history:
         refs = layout.reference_history_slice
         kwargs["reference_history"] = list(range(refs.start, refs.stop))
-    if layout.privileged:  # PRIVILEGED_NAMES: pressure, true_position, piston_velocity, ...
+    if layout.privileged:
         start = layout.privileged_states.start
-        kwargs["privileged"] = [start + 1, start + 2]
+        kwargs["privileged"] = [
+            start + PRIVILEGED_NAMES.index(name) for name in ("true_position", "piston_velocity")
+        ]
     return {"features_extractor_class": ErrorFeatures, "features_extractor_kwargs": kwargs}
