@@ -230,7 +230,7 @@ def distill(
     xs_all, ys_all, rows = [], [], []
     for it in range(iterations):
         beta = beta_decay**it
-        xs, ys, obs, info, (err, opens, own) = collect(
+        xs, ys, obs, info, (err, opens, own), _ = collect(
             venv, agent, table.act, obs, info, beta, rng, steps
         )
         xs_all.append(xs)

@@ -54,6 +54,15 @@ from pneumo_env.validation import check_bool, check_choice, check_int, check_ran
 LOSSES = {"mse": "mse_loss", "l1": "l1_loss"}
 """Regression losses of :attr:`ImitationConfig.loss`: name -> ``torch.nn.functional`` loss."""
 
+PARAMETER_LABELS = (
+    "supply_coil_temperature_c", "supply_freewheel_diode", "supply_discharge_coefficient",
+    "supply_spring_preload_n", "exhaust_coil_temperature_c", "exhaust_freewheel_diode",
+    "exhaust_discharge_coefficient", "exhaust_spring_preload_n", "supply_pressure_pa",
+    "static_friction_n", "coulomb_friction_n", "viscous_friction_n_s_per_m",
+)  # fmt: skip
+"""The episode's randomised plant parameters (``pneumo_env.randomization.episode_summary``
+names) the auxiliary head of :attr:`ImitationConfig.aux_parameter_weight` regresses."""
+
 
 @dataclass
 class ImitationConfig:
@@ -96,6 +105,14 @@ class ImitationConfig:
     pulse (the fine-band students fire twice as often as their teacher). 1: unweighted (bit
     for bit the plain loss). Weights 2 and 4 moved the students along the error-openings
     front, not past it (``docs/agents.md``, "Pulses the student fires")."""
+    aux_parameter_weight: float = 0.0
+    """Weight of an auxiliary loss: a linear head on the actor's last hidden layer regresses
+    the episode's randomised plant parameters (:data:`PARAMETER_LABELS`, standardised by the
+    first iteration's data; privileged labels, used in training only), so that the actor's
+    features must identify the plant from the history, which is what separates the oracle
+    (planning on the true parameters) from its students (``docs/agents.md``, "What the
+    oracle knows that its students do not"). The head is not part of the saved agent.
+    0: off (bit for bit the plain regression)."""
     value_warmup_steps: int = 0
     """After the last iteration: env steps per env of the student alone whose discounted
     returns (``gamma``) the PPO critic is regressed onto, so that RL fine-tuning
@@ -122,6 +139,7 @@ class ImitationConfig:
         check_range(o, "gamma", self.gamma, 0.0, 1.0, hi_open=True)
         check_range(o, "beta_decay", self.beta_decay, 0.0, 1.0)
         check_range(o, "zero_weight", self.zero_weight, 0.0, 1e3, lo_open=True)
+        check_range(o, "aux_parameter_weight", self.aux_parameter_weight, 0.0, 1e3)
         check_range(o, "learning_rate", self.learning_rate, 0.0, 1.0, lo_open=True)
         check_bool(o, "progress", self.progress)
         check_choice(o, "loss", self.loss, LOSSES)
@@ -189,7 +207,25 @@ def student_actions(policy: Any, obs: np.ndarray) -> np.ndarray:
     return np.clip(mean.numpy().astype(np.float64), -1.0, 1.0)
 
 
-def collect(venv, expert, student, obs, info, beta, rng, steps):
+def parameter_labels(venv) -> np.ndarray:
+    """(num_envs, len(PARAMETER_LABELS)) array of each sub-env's current episode parameters
+    (the diodes as 0/1), in the units of their names."""
+    from pneumo_env.randomization import ABSOLUTE_ZERO_C
+
+    rows = []
+    for p in venv.params:
+        row = []
+        for v in (p.supply, p.exhaust):
+            row += [v.coil_temperature_k + ABSOLUTE_ZERO_C, float(v.off_phase == "diode"),
+                    v.discharge_coefficient, v.spring_preload_n]  # fmt: skip
+        c = p.cylinder
+        row += [p.supply_pressure_pa, c.static_friction_n, c.coulomb_friction_n,
+                c.viscous_friction_n_s_per_m]  # fmt: skip
+        rows.append(row)
+    return np.array(rows, dtype=np.float64)
+
+
+def collect(venv, expert, student, obs, info, beta, rng, steps, labels=False):
     """``steps`` steps of the beta-mixture of ``expert`` and ``student`` on ``venv``.
 
     Args:
@@ -198,15 +234,19 @@ def collect(venv, expert, student, obs, info, beta, rng, steps):
             needs); its action is recorded at every step.
         student: ``student(obs) -> (n, 1) actions``; it drives each env at each step with
             probability ``1 - beta``.
+        labels: also record each observation's episode parameters (:func:`parameter_labels`).
 
     Returns:
         The observations and the expert's actions (flattened over steps and envs), the new
-        ``obs`` and ``info``, and the student-driven steps' summed |e| [fraction of stroke],
-        summed openings and count.
+        ``obs`` and ``info``, the student-driven steps' summed |e| [fraction of stroke],
+        summed openings and count, and the parameter labels (flattened like the actions; None
+        unless ``labels``).
     """
     n = venv.num_envs
     xs = np.empty((steps, n, obs.shape[1]), dtype=np.float32)
     ys = np.empty((steps, n), dtype=np.float32)
+    ps = np.empty((steps, n, len(PARAMETER_LABELS))) if labels else None
+    current = parameter_labels(venv) if labels else None
     starts = np.zeros(n, dtype=np.bool_)
     observe = getattr(expert, "observe", None)
     student_err, student_open, student_steps = 0.0, 0.0, 0
@@ -217,11 +257,15 @@ def collect(venv, expert, student, obs, info, beta, rng, steps):
         act, _ = expert.predict(obs, None, starts, True)
         act = np.array(act, dtype=np.float64).reshape(n, 1)
         xs[k], ys[k] = obs, act[:, 0]
+        if labels:
+            ps[k] = current  # the parameters of the episode ``obs`` belongs to
         own = rng.random(n) >= beta  # the rows the student drives this step
         if own.any():
             act[own, 0] = student(obs[own])[:, 0]
         obs, _, terminated, truncated, info = venv.step(act.astype(np.float32))
         starts = terminated | truncated
+        if labels and starts.any():  # same-step autoreset: ``obs`` is the new episode's
+            current = parameter_labels(venv)
         if observe is not None:
             observe(venv, info)
         if own.any():
@@ -231,14 +275,17 @@ def collect(venv, expert, student, obs, info, beta, rng, steps):
             student_open += float((o["supply"] + o["exhaust"])[own].sum())
             student_steps += int(own.sum())
     flat = (xs.reshape(-1, obs.shape[1]), ys.reshape(-1))
-    return (*flat, obs, info, (student_err, student_open, student_steps))
+    flat_ps = None if ps is None else ps.reshape(-1, ps.shape[2])
+    return (*flat, obs, info, (student_err, student_open, student_steps), flat_ps)
 
 
-def regress(params, predict, x, y, cfg, rng, loss_name="mse", weight=None) -> float:
+def regress(params, predict, x, y, cfg, rng, loss_name="mse", weight=None, extra=None) -> float:
     """``cfg.epochs`` passes of minibatch regression (``loss_name``: ``"mse"`` or ``"l1"``)
     of ``predict(x)`` onto ``y`` (both (n, 1) tensors), Adam on ``params``; returns the last
     epoch's mean loss. ``weight``: None (every sample weighs 1) or an (n, 1) tensor of sample
-    weights (each minibatch's loss is then the weighted mean)."""
+    weights (each minibatch's loss is then the weighted mean). ``extra``: None or
+    ``extra(idx, pred) -> scalar tensor`` added to each minibatch's loss (``pred`` is that
+    minibatch's ``predict`` output)."""
     import torch
 
     loss_fn = getattr(torch.nn.functional, LOSSES[loss_name])
@@ -255,6 +302,8 @@ def regress(params, predict, x, y, cfg, rng, loss_name="mse", weight=None) -> fl
             else:
                 w = weight[idx]
                 loss = (loss_fn(pred, y[idx], reduction="none") * w).sum() / w.sum()
+            if extra is not None:
+                loss = loss + extra(idx, pred)
             opt.zero_grad()
             loss.backward()
             opt.step()
@@ -263,9 +312,58 @@ def regress(params, predict, x, y, cfg, rng, loss_name="mse", weight=None) -> fl
     return loss_sum
 
 
-def fit(policy, xs, ys, cfg, rng) -> float:
+class ParameterHead:
+    """The auxiliary head of :attr:`ImitationConfig.aux_parameter_weight`: a linear map from
+    the actor's last hidden layer to the standardised episode parameters.
+
+    The standardisation (mean and standard deviation of each label) is fixed by the first
+    data it sees; a label that does not vary there (a parameter the env does not randomise)
+    is left out of the loss.
+    """
+
+    def __init__(self, policy: Any, n_labels: int) -> None:
+        import torch
+
+        self.policy = policy
+        self.linear = torch.nn.Linear(policy.mlp_extractor.latent_dim_pi, n_labels)
+        self.mean = self.std = None
+        self.used: np.ndarray | None = None
+
+    def standardise(self, labels: np.ndarray) -> np.ndarray:
+        """(n, n_labels) float32 targets (a left-out label's column is 0)."""
+        if self.mean is None:
+            self.mean, self.std = labels.mean(axis=0), labels.std(axis=0)
+            self.used = self.std > 1e-9 * np.maximum(np.abs(self.mean), 1.0)
+        z = (labels - self.mean) / np.where(self.used, self.std, 1.0)
+        return np.where(self.used, z, 0.0).astype(np.float32)
+
+    def latent(self, x: Any) -> Any:
+        p = self.policy
+        return p.mlp_extractor.forward_actor(p.extract_features(x, p.pi_features_extractor))
+
+    def mse(self, xs: np.ndarray, labels: np.ndarray) -> np.ndarray:
+        """Mean square error of each label's standardised prediction (0 for left-out ones)."""
+        import torch
+
+        z = self.standardise(labels)
+        with torch.no_grad():
+            pred = self.linear(self.latent(torch.as_tensor(xs))).numpy()
+        return np.where(self.used, ((pred - z) ** 2).mean(axis=0), 0.0)
+
+    def r2(self, xs: np.ndarray, labels: np.ndarray) -> np.ndarray:
+        """Coefficient of determination of each used label on (``xs``, ``labels``), NaN for
+        the left-out ones."""
+        res = self.mse(xs, labels)
+        var = self.standardise(labels).var(axis=0)
+        return np.where(self.used & (var > 0), 1.0 - res / np.where(var > 0, var, 1.0), np.nan)
+
+
+def fit(policy, xs, ys, cfg, rng, head=None, labels=None) -> float:
     """Regress the actor's Gaussian mean onto the expert's actions ``ys`` (``cfg.loss``; the
-    oracle's zeros weighted by ``cfg.zero_weight``)."""
+    oracle's zeros weighted by ``cfg.zero_weight``); with a :class:`ParameterHead` ``head``
+    and the samples' parameter ``labels``, plus ``cfg.aux_parameter_weight`` times the head's
+    mean square error on the standardised labels (the actor's hidden layers and the head are
+    trained together). Returns the last epoch's mean total loss."""
     import torch
 
     params = list(policy.mlp_extractor.policy_net.parameters()) + list(
@@ -275,10 +373,26 @@ def fit(policy, xs, ys, cfg, rng) -> float:
     weight = None
     if cfg.zero_weight != 1.0:
         weight = torch.where(y == 0.0, cfg.zero_weight, 1.0).to(y.dtype)
-    return regress(
-        params, lambda x: policy.get_distribution(x).distribution.mean,
-        torch.as_tensor(xs), y, cfg, rng, cfg.loss, weight,
-    )  # fmt: skip
+    x = torch.as_tensor(xs)
+    if head is None:
+        return regress(
+            params, lambda xb: policy.get_distribution(xb).distribution.mean,
+            x, y, cfg, rng, cfg.loss, weight,
+        )  # fmt: skip
+    z = torch.as_tensor(head.standardise(labels))
+    used = torch.as_tensor(head.used)
+    latents = {}
+
+    def predict(xb):  # the Gaussian mean, as SB3's DiagGaussian computes it
+        latents["pi"] = head.latent(xb)
+        return policy.action_net(latents["pi"])
+
+    def extra(idx, _pred):
+        err = (head.linear(latents["pi"]) - z[idx])[:, used]
+        return cfg.aux_parameter_weight * (err**2).mean()
+
+    params += list(head.linear.parameters())
+    return regress(params, predict, x, y, cfg, rng, cfg.loss, weight, extra)
 
 
 def warm_up_critic(cfg, venv, policy, obs, rng) -> float:
@@ -372,18 +486,33 @@ def imitate(cfg: ImitationConfig) -> Path:
 
     xs_all: list[np.ndarray] = []
     ys_all: list[np.ndarray] = []
+    ps_all: list[np.ndarray] = []
+    head = ParameterHead(policy, len(PARAMETER_LABELS)) if cfg.aux_parameter_weight else None
+    r2 = None
     rows = []
     for it in range(cfg.iterations):
         start = time.perf_counter()
         beta = cfg.beta_decay**it
-        xs, ys, obs, info, (err, opens, own) = collect(
+        xs, ys, obs, info, (err, opens, own), ps = collect(
             venv, oracle, lambda o: student_actions(policy, o), obs, info, beta, rng,
-            cfg.steps_per_iteration,
+            cfg.steps_per_iteration, labels=head is not None,
         )  # fmt: skip
         xs_all.append(xs)
         ys_all.append(ys)
         collect_s = time.perf_counter() - start
-        loss = fit(policy, np.concatenate(xs_all), np.concatenate(ys_all), cfg, rng)
+        aux = {}
+        if head is not None:
+            aux["aux_r2_new_data_mean"] = float("nan")  # iteration 0: no unseen data yet
+            ps_all.append(ps)
+            if it > 0:  # on data the head has not been fitted to yet
+                r2 = head.r2(xs, ps)
+                aux["aux_r2_new_data_mean"] = float(np.nanmean(r2))
+            labels = np.concatenate(ps_all)
+        else:
+            labels = None
+        loss = fit(policy, np.concatenate(xs_all), np.concatenate(ys_all), cfg, rng, head, labels)
+        if head is not None:  # the head's fit on the aggregate (the loss above includes it)
+            aux["aux_mse"] = float(head.mse(np.concatenate(xs_all), labels)[head.used].mean())
         row = {
             "iteration": it,
             "beta": beta,
@@ -394,6 +523,7 @@ def imitate(cfg: ImitationConfig) -> Path:
             "student_openings_per_min": opens / own * 3000 if own else float("nan"),
             "collect_s": round(collect_s, 1),
             "fit_s": round(time.perf_counter() - start - collect_s, 1),
+            **aux,
         }
         rows.append(row)
         if cfg.progress:
@@ -424,6 +554,11 @@ def imitate(cfg: ImitationConfig) -> Path:
         "critic_warmup_loss": value_loss,
         "critic_warmup_return_variance": return_variance,
     }
+    if r2 is not None:  # the last iteration's new data, before the last fit
+        stats["aux_parameter_r2_new_data"] = {
+            name: (None if np.isnan(v) else round(float(v), 4))
+            for name, v in zip(PARAMETER_LABELS, r2, strict=True)
+        }
     write_text(run_dir / "dataset_stats.json", json.dumps(stats, indent=2) + "\n")
     return run_dir
 

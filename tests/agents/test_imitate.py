@@ -192,3 +192,94 @@ def test_dagger_with_features_saves_loads_and_exports_its_actions(tmp_path):
     seen = np.array(seen)
     want = policy.model.predict(seen, deterministic=True)[0]
     np.testing.assert_allclose(actor_from_sb3(policy.model).predict(seen)[0], want, atol=1e-5)
+
+
+def test_parameter_labels_are_the_episode_summary_and_follow_resets():
+    """:func:`parameter_labels` reads the same values as ``info["episode_params"]`` (the
+    randomisation's episode summary) and, recorded by :func:`collect`, changes exactly at the
+    steps after an episode ends (same-step autoreset: the new episode's first observation)."""
+    import gymnasium as gym
+    from gymnasium.vector import AutoresetMode
+
+    import pneumo_env  # noqa: F401
+    from agents.imitate import PARAMETER_LABELS, collect, parameter_labels
+    from baselines import make_policy
+
+    venv = gym.make_vec("PneumoActuatorRandomized-v1", num_envs=3, episode_steps=25,
+                        max_episode_steps=25, autoreset_mode=AutoresetMode.SAME_STEP,
+                        threads=1).unwrapped  # fmt: skip
+    obs, info = venv.reset(seed=[5, 6, 7])
+    got = parameter_labels(venv)
+    for j, name in enumerate(PARAMETER_LABELS):
+        np.testing.assert_allclose(got[:, j], np.asarray(info["episode_params"][name], float))
+    assert np.ptp(got[:, 0]) > 0  # the coils differ between the sub-envs
+    expert = make_policy("pid", {})
+    _, _, obs, info, _, ps = collect(
+        venv, expert, None, obs, info, 1.0, np.random.default_rng(0), 60, labels=True
+    )
+    ps = ps.reshape(60, 3, -1)
+    np.testing.assert_array_equal(ps[0], got)
+    changed = np.any(ps[1:] != ps[:-1], axis=2)  # (59, 3)
+    np.testing.assert_array_equal(np.flatnonzero(changed[:, 0]) + 1, [25, 50])
+    np.testing.assert_array_equal(ps[-1], parameter_labels(venv))
+
+
+def test_parameter_head_fits_an_identifiable_label_and_leaves_out_constants(tmp_path):
+    """Through :func:`fit`, the auxiliary head learns a label that is a function of the
+    observation (R^2 > 0.9 after 60 epochs on 2000 samples) while the actor still fits the
+    actions (loss below a third of the actions' mean square); a label that never varies is
+    left out (R^2 NaN, MSE 0); fit without a head is deterministic given the seed."""
+    import torch
+
+    from agents.imitate import ParameterHead
+
+    cfg = _config(tmp_path, "x", aux_parameter_weight=0.5, epochs=60, batch_size=200)
+    policy = make_student(cfg).policy
+    rng = np.random.default_rng(0)
+    obs = np.stack([policy.observation_space.sample() for _ in range(2000)]).astype(np.float32)
+    ys = np.tanh(obs[:, 0]).astype(np.float32) * 0.5
+    labels = np.stack([obs[:, 1] * 3.0 + 7.0, np.full(2000, 2.0)], axis=1).astype(np.float64)
+    head = ParameterHead(policy, 2)
+    loss = fit(policy, obs, ys, cfg, rng, head, labels)
+    r2 = head.r2(obs, labels)
+    assert r2[0] > 0.9 and np.isnan(r2[1])
+    assert head.mse(obs, labels)[1] == 0.0
+    assert np.isfinite(loss)
+    fitted = student_actions(policy, obs)[:, 0]
+    assert float(np.mean((fitted - ys) ** 2)) < float(np.mean(ys**2)) / 10
+    plain = [make_student(_config(tmp_path, "y")).policy for _ in range(2)]
+    torch.manual_seed(0)
+    a = fit(plain[0], obs, ys, _config(tmp_path, "y", epochs=2), np.random.default_rng(1))
+    b = fit(plain[1], obs, ys, _config(tmp_path, "y", epochs=2), np.random.default_rng(1))
+    assert a == b
+    with pytest.raises(ValueError, match=r"aux_parameter_weight=-1"):
+        _config(tmp_path, "x", aux_parameter_weight=-1.0)
+
+
+@pytest.mark.slow
+def test_dagger_with_parameter_head_saves_an_ordinary_agent(tmp_path):
+    """A short DAgger run with the auxiliary head records its fit per iteration and each
+    parameter's R^2 on unseen data, and saves an agent whose network has exactly the tensors
+    of the same run without the head (the head is training-only) and that reproduces its
+    actions on reload."""
+    import torch
+
+    run = imitate(_config(tmp_path, "aux", aux_parameter_weight=0.3))
+    plain = imitate(_config(tmp_path, "plain"))
+    stats = yaml.safe_load((run / "dataset_stats.json").read_text())
+    r2 = stats["aux_parameter_r2_new_data"]
+    from agents.imitate import PARAMETER_LABELS
+
+    assert list(r2) == list(PARAMETER_LABELS)
+    rows = (run / "imitation.csv").read_text().splitlines()
+    head = rows[0].split(",")
+    assert "aux_mse" in head and "aux_r2_new_data_mean" in head
+    from stable_baselines3 import PPO
+
+    keys = {name: PPO.load(f / "model.zip", device="cpu").policy.state_dict() for name, f in
+            (("aux", run), ("plain", plain))}  # fmt: skip
+    assert {k: v.shape for k, v in keys["aux"].items()} == {
+        k: v.shape for k, v in keys["plain"].items()
+    }
+    assert not all(torch.equal(keys["aux"][k], keys["plain"][k]) for k in keys["aux"])
+    np.testing.assert_array_equal(_rollout(run), _rollout(run))
