@@ -77,7 +77,18 @@ from baselines.lookahead import choose_parallel, choose_serial
 from pneumo_env.params import PlantParams
 from pneumo_env.physics import layout as L
 
-PLAN_ON = ("true", "nominal", "coils")
+VALVE_GROUPS = {
+    "coils": ("coil_temperature_k", "coil_resistance_ohm"),
+    "diodes": ("off_phase",),
+    "valve_spread": ("discharge_coefficient", "spring_preload_n"),
+}
+"""The randomised :class:`~pneumo_env.params.ValveParams` fields of each parameter group
+(both valves), as :mod:`pneumo_env.randomization` draws them."""
+PLANT_GROUPS = ("supply_pressure", "friction")
+"""The randomised plant-level groups: ``supply_pressure_pa``; the cylinder's static, Coulomb
+and viscous friction (``friction_scale``)."""
+GROUPS = (*VALVE_GROUPS, *PLANT_GROUPS)
+PLAN_ON = ("true", "nominal", "coils", *(f"nominal_{g}" for g in GROUPS))
 
 
 @dataclass(frozen=True, slots=True)
@@ -101,7 +112,9 @@ class OracleConfig:
     ``"nominal"`` (the env's base parameters, the centre of its randomisation, with the true
     state still: a diagnostic of what knowing the plant's parameters is worth) or ``"coils"``
     (the base parameters with each coil's true temperature and R_0: what the ECU's
-    coil-resistance measurement (5.2) tells it, the rest nominal)."""
+    coil-resistance measurement (5.2) tells it, the rest nominal) or ``"nominal_<group>"``
+    (the true parameters except one group at its base value; groups :data:`GROUPS`: what
+    knowing that group is worth)."""
 
     def __post_init__(self) -> None:
         o = "OracleConfig"
@@ -132,6 +145,28 @@ class OracleConfig:
             band = lo + step * np.arange(int(np.floor((hi - lo) / step + 1e-9)) + 1)
             values |= set(np.round(np.concatenate([band, -band]), 6).tolist())
         return np.array(sorted(values), dtype=np.float64)
+
+
+def _with_groups(into: PlantParams, source: PlantParams, groups: Sequence[str]) -> PlantParams:
+    """``into`` with the fields of ``groups`` (:data:`GROUPS`) taken from ``source``."""
+    valves = {}
+    for name in ("supply", "exhaust"):
+        fields = [f for g in groups for f in VALVE_GROUPS.get(g, ())]
+        src = getattr(source, name)
+        valves[name] = dataclasses.replace(
+            getattr(into, name), **{f: getattr(src, f) for f in fields}
+        )
+    changes: dict[str, Any] = dict(valves)
+    if "supply_pressure" in groups:
+        changes["supply_pressure_pa"] = source.supply_pressure_pa
+    if "friction" in groups:
+        c = source.cylinder
+        changes["cylinder"] = dataclasses.replace(
+            into.cylinder, static_friction_n=c.static_friction_n,
+            coulomb_friction_n=c.coulomb_friction_n,
+            viscous_friction_n_s_per_m=c.viscous_friction_n_s_per_m,
+        )  # fmt: skip
+    return dataclasses.replace(into, **changes)
 
 
 class OracleController(ClassicController):
@@ -170,8 +205,9 @@ class OracleController(ClassicController):
         """(n, N_PARAMS) each row's parameter vector."""
         self._sources: list[Any] = [self._default_params]
         """The PlantParams each row of ``_ps`` came from (converted once, not every step)."""
-        self._coil_cache: dict[int, tuple[Any, Any, PlantParams]] = {}
-        """``plan_on="coils"``: id(true parameters) -> (true, base, planned parameters)."""
+        self._plan_cache: dict[int, tuple[Any, Any, PlantParams]] = {}
+        """``plan_on`` other than "true" and "nominal": id(true parameters) -> (true, base, planned
+        parameters)."""
 
     def observe(self, env: Any, info: dict[str, Any]) -> None:
         """Take the true states from ``info["state"]`` and the parameters from ``env``
@@ -208,21 +244,16 @@ class OracleController(ClassicController):
             return [self._planned(q, base) for q in params]
         if not isinstance(params, PlantParams):
             return params
-        hit = self._coil_cache.get(id(params))
+        hit = self._plan_cache.get(id(params))
         if hit is not None and hit[0] is params and hit[1] is base:
             return hit[2]
-        valves = {
-            name: dataclasses.replace(
-                getattr(base, name),
-                coil_temperature_k=getattr(params, name).coil_temperature_k,
-                coil_resistance_ohm=getattr(params, name).coil_resistance_ohm,
-            )
-            for name in ("supply", "exhaust")
-        }
-        planned = dataclasses.replace(base, **valves)
-        if len(self._coil_cache) > 4096:  # one entry per episode's plant; keep it bounded
-            self._coil_cache.clear()
-        self._coil_cache[id(params)] = (params, base, planned)
+        if self.config.plan_on == "coils":  # the base with the true coils
+            planned = _with_groups(base, params, ("coils",))
+        else:  # the truth with one group from the base
+            planned = _with_groups(params, base, (self.config.plan_on.removeprefix("nominal_"),))
+        if len(self._plan_cache) > 4096:  # one entry per episode's plant; keep it bounded
+            self._plan_cache.clear()
+        self._plan_cache[id(params)] = (params, base, planned)
         return planned
 
     def _set_params(self, sources: Sequence[Any]) -> None:

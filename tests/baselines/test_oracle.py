@@ -404,3 +404,63 @@ def test_fine_band_oracle_is_the_oracle_on_the_explicit_grid() -> None:
     duties = np.abs(np.concatenate(duties))
     off_grid = np.abs(duties * 20 - np.round(duties * 20)) > 1e-4
     assert off_grid.any()  # a duty of the band that the 0.05 grid does not have
+
+
+@pytest.mark.parametrize(
+    ("group", "fields"),
+    [
+        ("coils", {"valve": ("coil_temperature_k", "coil_resistance_ohm")}),
+        ("diodes", {"valve": ("off_phase",)}),
+        ("valve_spread", {"valve": ("discharge_coefficient", "spring_preload_n")}),
+        ("supply_pressure", {"plant": ("supply_pressure_pa",)}),
+        ("friction", {"cylinder": ("static_friction_n", "coulomb_friction_n",
+                                   "viscous_friction_n_s_per_m")}),
+    ],
+)  # fmt: skip
+def test_plan_on_nominal_group_plans_with_the_truth_but_that_group(group, fields) -> None:
+    """plan_on="nominal_<group>": each row plans on its own plant's parameters with that one
+    group at the env's base value (harsh plant set: every group randomised, so the planned
+    parameters differ from the true ones in some row)."""
+    import dataclasses
+
+    from baselines.oracle import OracleConfig
+
+    env = gym.make_vec("PneumoActuatorRandomized-v1", num_envs=4, randomization="harsh")
+    oracle = OracleController(OracleConfig(plan_on=f"nominal_{group}"))
+    _, info = env.reset(seed=11)
+    oracle.observe(env, info)
+    base = env.unwrapped.base_params
+    differs = []
+    for i, true in enumerate(env.params):
+        changes = {}
+        for name in ("supply", "exhaust"):
+            v = getattr(true, name)
+            b = getattr(base, name)
+            changes[name] = dataclasses.replace(
+                v, **{f: getattr(b, f) for f in fields.get("valve", ())}
+            )
+        for f in fields.get("plant", ()):
+            changes[f] = getattr(base, f)
+        if "cylinder" in fields:
+            changes["cylinder"] = dataclasses.replace(
+                true.cylinder, **{f: getattr(base.cylinder, f) for f in fields["cylinder"]}
+            )
+        expected = dataclasses.replace(true, **changes)
+        assert np.array_equal(oracle._ps[i], expected.to_array())
+        differs.append(not np.array_equal(oracle._ps[i], true.to_array()))
+    assert any(differs)
+    env.close()
+
+
+def test_every_repository_oracle_config_builds() -> None:
+    """Each ``configs/oracle/*.yaml`` the docs run (``oracle:<file>``) is a valid oracle
+    config for the v1 plant (a typo in a field or a ``plan_on`` value fails here, not after an
+    evaluation has started)."""
+    from pathlib import Path
+
+    from baselines import make_policy
+
+    files = sorted((Path(__file__).resolve().parents[2] / "configs" / "oracle").glob("*.yaml"))
+    assert len(files) >= 8
+    for f in files:
+        assert isinstance(make_policy("oracle", f), OracleController), f
