@@ -3,6 +3,8 @@
 Usage::
 
     python scripts/goal_check.py docs/scoreboard --agent agent:runs/x [--agent ...]
+    python scripts/goal_check.py docs/scoreboard --add docs/scoreboard_oracle_fine \
+        --agent oracle:configs/oracle/oracle_fine.yaml
 
 Reads ``paired.csv`` and ``rows.csv`` of a suite output folder. For each agent and each
 controller (every policy not named ``agent:``/``table:``), over the family × plant-set cells:
@@ -10,6 +12,12 @@ how many cells the agent is significantly better on both metrics (both paired 95
 below zero, the suite's ``better_on_both``), and how many it is significantly worse on error or
 on openings (the interval above zero). Then the agent's mean error / openings per minute per
 family next to the best controller value of each metric in that family.
+
+``--add FOLDER`` joins another suite folder's rows (the same seeds, e.g. the oracle's own
+TEST run); a checked policy with no rows in ``paired.csv`` (any policy, e.g. the oracle) is
+paired with the controllers from the rows, as the suite pairs its agents
+(:func:`pneumo_env.evaluation.scoreboard.paired_rows`). The checked policies are not counted
+among the controllers.
 """
 
 from __future__ import annotations
@@ -21,27 +29,46 @@ from pathlib import Path
 
 import numpy as np
 
+from pneumo_env.evaluation.scoreboard import ERROR, OPENINGS, paired_rows
 from pneumo_env.evaluation.scoreboard import LEARNED_PREFIXES as LEARNED
+
+
+def _read(path: Path) -> list[dict]:
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
 
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("folder", type=Path)
     p.add_argument("--agent", action="append", required=True)
+    p.add_argument("--add", type=Path, action="append", default=[], metavar="FOLDER",
+                   help="another suite folder whose rows.csv joins (same seeds)")  # fmt: skip
     args = p.parse_args()
-    with open(args.folder / "paired.csv", newline="") as fh:
-        paired = list(csv.DictReader(fh))
-    with open(args.folder / "rows.csv", newline="") as fh:
-        rows = list(csv.DictReader(fh))
-    controllers = list(
-        dict.fromkeys(r["policy"] for r in rows if not r["policy"].startswith(LEARNED))
-    )
-    learned = sorted({r["policy"] for r in rows if r["policy"].startswith(LEARNED)})
+    paired = _read(args.folder / "paired.csv")
+    rows = _read(args.folder / "rows.csv")
+    for extra in args.add:
+        rows += _read(extra / "rows.csv")
+    policies = sorted({r["policy"] for r in rows})
     for agent in args.agent:
-        if agent not in learned:
-            p.error(
-                f"--agent {agent!r} is not in {args.folder / 'rows.csv'}; its agents: {learned}"
-            )
+        if agent not in policies:
+            p.error(f"--agent {agent!r} is not in the rows; their policies: {policies}")
+    controllers = list(
+        dict.fromkeys(
+            r["policy"] for r in rows
+            if not r["policy"].startswith(LEARNED) and r["policy"] not in args.agent
+        )
+    )  # fmt: skip
+    numeric = [
+        {**r, "seed": int(r["seed"]), ERROR: float(r[ERROR]), OPENINGS: float(r[OPENINGS])}
+        for r in rows
+    ]
+    for agent in args.agent:
+        if not any(r["candidate"] == agent for r in paired):
+            paired += [
+                {k: str(v) for k, v in r.items()}
+                for r in paired_rows(numeric, [agent], controllers)
+            ]
     for agent in args.agent:
         print(f"\n### {agent}\n")
         head = "| controller | cells | better on both | worse: error | worse: openings |"

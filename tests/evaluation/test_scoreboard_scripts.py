@@ -83,6 +83,44 @@ def test_goal_check_names_an_agent_missing_from_the_rows(monkeypatch, capsys) ->
     assert "| pid | 64 |" in table and "| resistance_feedforward | 64 |" in table
 
 
+def test_goal_check_pairs_a_policy_from_the_rows_as_the_suite_does(
+    tmp_path, monkeypatch, capsys
+) -> None:
+    """A policy without rows in paired.csv (here an agent whose paired rows are removed, and
+    whose rows come from a second folder through ``--add``) is paired with the controllers
+    from the rows: the table equals the one from the suite's own paired.csv."""
+    import shutil
+
+    board = Path(__file__).resolve().parents[2] / "docs" / "scoreboard"
+    goal_check = _script("goal_check")
+    agent = "agent:v1_dagger_ppo"
+    monkeypatch.setattr("sys.argv", ["goal_check.py", str(board), "--agent", agent])
+    goal_check.main()
+    want = capsys.readouterr().out
+    main, extra = tmp_path / "main", tmp_path / "extra"
+    main.mkdir()
+    extra.mkdir()
+    with open(board / "rows.csv", newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    with open(board / "paired.csv", newline="") as fh:
+        paired = list(csv.DictReader(fh))
+    for path, keep in (
+        (main / "rows.csv", [r for r in rows if r["policy"] != agent]),
+        (extra / "rows.csv", [r for r in rows if r["policy"] == agent]),
+        (main / "paired.csv", [r for r in paired if r["candidate"] != agent]),
+    ):
+        with open(path, "w", newline="") as fh:
+            w = csv.DictWriter(fh, fieldnames=list(keep[0]))
+            w.writeheader()
+            w.writerows(keep)  # fmt: skip
+    shutil.copy(board / "run.json", main / "run.json")
+    argv = ["goal_check.py", str(main), "--add", str(extra), "--agent", agent]
+    monkeypatch.setattr("sys.argv", argv)
+    goal_check.main()
+    got = capsys.readouterr().out
+    assert got == want and "| pid | 64 |" in got
+
+
 def test_pulse_stats_counts_pulses_flips_and_hold_openings() -> None:
     """scripts/pulse_stats.py on hand-made traces of one episode: a step of the reference at
     period 10 (periods 0-4 and 10-14 are not holds: fewer than 5 unchanged periods before
