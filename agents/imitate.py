@@ -29,7 +29,9 @@ the validation seeds); the oracle's own cost weight is ``oracle.opening_weight``
 
 Outputs under ``runs/<name>/``: ``model.zip``, ``config.yaml`` (resolved, with the package
 versions), ``imitation.csv`` (per iteration: samples, training loss, and the student's mean
-|e| and openings on its own rollout share) and ``dataset_stats.json``.
+|e| and openings on its own rollout share; with the parameter head its MSE on the aggregate and
+its mean R^2 on each iteration's new data) and ``dataset_stats.json`` (with the head: each
+parameter's R^2 on the last iteration's new data).
 """
 
 from __future__ import annotations
@@ -112,7 +114,10 @@ class ImitationConfig:
     features must identify the plant from the history, which is what separates the oracle
     (planning on the true parameters) from its students (``docs/agents.md``, "What the
     oracle knows that its students do not"). The head is not part of the saved agent.
-    0: off (bit for bit the plain regression)."""
+    0: off (bit for bit the plain regression). Tried at 0.1 and 0.5: the head learnt the
+    ~380 training plants, not to recognise a plant (R^2 on new data below 0 for all but the
+    coils), and the students scored as without it (``docs/agents.md``, "Which parameters
+    matter, and which the students can identify")."""
     value_warmup_steps: int = 0
     """After the last iteration: env steps per env of the student alone whose discounted
     returns (``gamma``) the PPO critic is regressed onto, so that RL fine-tuning
