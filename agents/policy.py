@@ -35,6 +35,7 @@ POLICY_ENV_KWARGS = (
     "history",
     "privileged",
     "reference_history",
+    "include_supply_pressure",
 )
 """Env options a trained policy needs (what it observes and how it acts). The rest of its
 training env (reference, episode length, randomisation, reward) belongs to the scenario."""

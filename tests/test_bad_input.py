@@ -518,6 +518,7 @@ def test_real_entry_point_prints_one_line_no_traceback(argv, fragment, tmp_path)
 
 KWARGS = [
     ({"include_coil_resistance": "no"}, TypeError, "include_coil_resistance='no' must be a bool"),
+    ({"include_supply_pressure": 1}, TypeError, "include_supply_pressure=1 must be a bool"),
     ({"privileged": "False"}, TypeError, "privileged='False' must be a bool"),
     ({"squared_error": 1}, TypeError, "squared_error=1 must be a bool"),
     ({"history": 2.0}, TypeError, "history=2.0 must be an int"),

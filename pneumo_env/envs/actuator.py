@@ -84,10 +84,13 @@ class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
     |                    | velocity [stroke/period], supply and exhaust lift   |       |      |
     |                    | [plunger stroke], supply and exhaust current [V/R_0]|       |      |
     | reference_history  | references of steps t−1 … t−reference_history       | 0     | 1    |
+    | 1 (option)         | (P_sup − P_atm) / nominal (P_sup − P_atm)           | 0     | 2    |
 
     The coil-resistance pair comes with ``include_coil_resistance=True``; the 7 privileged
-    entries with ``privileged=True``. Privileged bounds: pressure [-0.5, 1.5], position
-    [-0.1, 1.1], velocity [-1, 1], lifts [-0.5, 1.5], currents [-1, 2]. Privileged entries
+    entries with ``privileged=True``; the supply-pressure reading (exact, once per episode;
+    not a thesis input, a tank-pressure sensor's) with ``include_supply_pressure=True``.
+    Privileged bounds: pressure [-0.5, 1.5], position [-0.1, 1.1], velocity [-1, 1], lifts
+    [-0.5, 1.5], currents [-1, 2]. Privileged entries
     are meant for an asymmetric actor-critic's critic. The coil resistance is measured once
     per episode, as the ECU would at an end stop (thesis 5.2), with 1 % relative noise.
 
@@ -140,8 +143,8 @@ class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
     * ``initial_position``: (low, high) of the start position [fraction of stroke] ((0, 1)).
     * ``action_mode``: ``"signed"`` or ``"two_channel"``.
     * ``sensor_noise_std``, ``quantization_step``: position sensor [fraction of stroke] (0).
-    * ``include_coil_resistance``, ``history``, ``privileged``, ``reference_history``:
-      observation options.
+    * ``include_coil_resistance``, ``history``, ``privileged``, ``reference_history``,
+      ``include_supply_pressure``: observation options.
     * ``error_weight``, ``opening_weight``, ``duty_weight``, ``squared_error``: reward.
     * ``render_mode``: ``None``, ``"rgb_array"`` or ``"human"``.
 

@@ -57,7 +57,12 @@ class EpisodeEngine:
         else:
             self.action_space = spaces.Box(0.0, 1.0, (2,), np.float32)
         self.layout = ObservationLayout(
-            a, o.include_coil_resistance, o.history, o.privileged, o.reference_history
+            a,
+            o.include_coil_resistance,
+            o.history,
+            o.privileged,
+            o.reference_history,
+            o.include_supply_pressure,
         )
         low, high = self.layout.bounds(self.action_space.low, self.action_space.high)
         self.observation_space = spaces.Box(low, high, dtype=np.float32)
@@ -152,6 +157,11 @@ class EpisodeEngine:
         )
         self.resistance[i] = true_ratio * (
             1.0 + RESISTANCE_MEASUREMENT_STD * rng.standard_normal(2)
+        )
+        # The supply-pressure reading is exact and draws nothing, so the generator's stream
+        # (and every episode without the option) is unchanged by it.
+        self._ep[i, K.EP_SUPPLY] = (params.supply_pressure_pa - b.atmospheric_pressure_pa) / (
+            b.supply_pressure_pa - b.atmospheric_pressure_pa
         )
         self.episode_params[i] = episode_summary(params, self.noise_std[i], verdict)
         self.k[i] = 0

@@ -34,7 +34,8 @@ EP_RESISTANCE = 2  # 2 columns: supply, exhaust coil resistance / R_0 as measure
 EP_REWARD = 4  # the reward of the latest step
 EP_TERMS = 5  # 3 columns: the reward's cost terms (pneumo_env.reward.REWARD_TERMS)
 EP_DUTY = 8  # 2 columns: supply, exhaust duty applied in the latest step
-N_EP = 10
+EP_SUPPLY = 10  # (P_sup − P_atm) / (P_sup,0 − P_atm) of the episode's plant
+N_EP = 11
 
 # ints columns
 I_STEP = 0  # steps taken in this episode
@@ -64,12 +65,14 @@ O_HAS_PRIVILEGED = 7
 O_REF_HISTORY = 8
 O_N_REF_HISTORY = 9
 O_SIZE = 10
+O_SUPPLY = 11
+O_HAS_SUPPLY = 12
 # ... then where the bound vectors start in cfg
-O_OBS_LOW = 11
-O_OBS_HIGH = 12
-O_ACT_LOW = 13
-O_ACT_HIGH = 14
-N_OFF = 15
+O_OBS_LOW = 13
+O_OBS_HIGH = 14
+O_ACT_LOW = 15
+O_ACT_HIGH = 16
+N_OFF = 17
 
 # privileged-constant slots (observation.privileged_constants), relative to C_PRIVILEGED
 _P_ATM, _P_SPAN, _STROKE, _PERIOD, _SUP_STROKE, _EXH_STROKE, _I_SUP, _I_EXH = range(8)
@@ -153,6 +156,8 @@ def write_observation(i, ys, refs, ep, ints, hist, cfg, off, obs):
         buf[s + 6] = y[PRIVILEGED_STATES[6]] / cfg[c + _I_EXH]
     for j in range(off[O_N_REF_HISTORY]):  # r_{t-1} ... r_{t-h_r}; before t = 0: r_0
         buf[off[O_REF_HISTORY] + j] = refs[i, min(max(k - 1 - j, 0), last)]
+    if off[O_HAS_SUPPLY] == 1:
+        buf[off[O_SUPPLY]] = ep[i, EP_SUPPLY]
     lo = off[O_OBS_LOW]
     hi = off[O_OBS_HIGH]
     for j in range(d):

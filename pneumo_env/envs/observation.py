@@ -17,6 +17,7 @@ slice                      size                    entry
 ``action_history``         history · action_dim    actions of steps t−2 … t−h−1
 ``privileged``             7 (option)              true plant states (see below)
 ``reference_history``      reference_history       references of steps t−1 … t−h_r (option)
+``supply_pressure``        1 (option)              supply gauge pressure / nominal gauge pressure
 =========================  ======================  ==========================================
 
 Privileged entries (for an asymmetric critic): (P − P_atm)/(P_sup − P_atm), true position
@@ -40,6 +41,8 @@ REFERENCE_BOUNDS = (0.0, 1.0)
 ERROR_BOUNDS = (-1.25, 1.25)
 RESISTANCE_BOUNDS = (0.0, 3.0)
 """Coil resistance / nominal R_0 [-]: (5.1) from −273 °C to ~470 °C, with spread."""
+SUPPLY_PRESSURE_BOUNDS = (0.0, 2.0)
+"""(P_sup − P_atm) / (P_sup,0 − P_atm) [-]: 0 to twice the nominal 7.2 bar gauge."""
 PRIVILEGED_NAMES = (
     "pressure",
     "true_position",
@@ -65,6 +68,8 @@ class ObservationLayout:
         reference_history: number of past references observed (the ECU knows the set-points
             it was given; on a moving reference they tell its rate, which the present
             reference and the position history do not).
+        supply_pressure: the supply pressure is observed (a tank-pressure reading; not an
+            input of the thesis's ECU).
     """
 
     action_dim: int = 1
@@ -72,6 +77,7 @@ class ObservationLayout:
     history: int = 0
     privileged: bool = False
     reference_history: int = 0
+    supply_pressure: bool = False
 
     def __post_init__(self) -> None:
         if self.action_dim not in (1, 2):
@@ -86,6 +92,7 @@ class ObservationLayout:
             history=int(kwargs.get("history", 0)),
             privileged=bool(kwargs.get("privileged", False)),
             reference_history=int(kwargs.get("reference_history", 0)),
+            supply_pressure=bool(kwargs.get("include_supply_pressure", False)),
         )
 
     # ------------------------------------------------------------------ slices
@@ -131,8 +138,13 @@ class ObservationLayout:
         return slice(start, start + self.reference_history)
 
     @property
+    def supply_pressure_slice(self) -> slice:
+        start = self.reference_history_slice.stop
+        return slice(start, start + (1 if self.supply_pressure else 0))
+
+    @property
     def size(self) -> int:
-        return self.reference_history_slice.stop
+        return self.supply_pressure_slice.stop
 
     # ------------------------------------------------------------------ bounds
     def bounds(self, action_low: Any, action_high: Any) -> tuple[np.ndarray, np.ndarray]:
@@ -150,6 +162,7 @@ class ObservationLayout:
         low[self.privileged_states] = PRIVILEGED_LOW if self.privileged else ()
         high[self.privileged_states] = PRIVILEGED_HIGH if self.privileged else ()
         low[self.reference_history_slice], high[self.reference_history_slice] = REFERENCE_BOUNDS
+        low[self.supply_pressure_slice], high[self.supply_pressure_slice] = SUPPLY_PRESSURE_BOUNDS
         return low.astype(np.float32), high.astype(np.float32)
 
     def offsets(self) -> np.ndarray:
@@ -167,6 +180,8 @@ class ObservationLayout:
                 self.reference_history_slice.start,
                 self.reference_history,
                 self.size,
+                self.supply_pressure_slice.start,
+                1 if self.supply_pressure else 0,
             ],
             dtype=np.int64,
         )

@@ -112,6 +112,11 @@ class EnvOptions:
     reference_history: int = 0
     """Past references observed [steps] (r_{t−1} … r_{t−h_r}; their differences are the
     reference's rate)."""
+    include_supply_pressure: bool = False
+    """Observe the supply gauge pressure / its nominal value, read once per episode. Not an
+    input of the thesis's controllers (chapter 6 uses the position and, for (5.2), the coil
+    resistance); a truck's air-tank pressure sensor could give it. The reading is exact (no
+    noise is drawn, so the episode's random stream is the same with and without it)."""
     error_weight: float = 1.0
     """w_err of the reward (:mod:`pneumo_env.reward`)."""
     opening_weight: float = 0.05
@@ -145,7 +150,12 @@ class EnvOptions:
         set_(self, "initial_position", (lo, hi))
         for name in ("sensor_noise_std", "quantization_step"):
             set_(self, name, _float(name, getattr(self, name), 0.0, 1.0))
-        for name in ("include_coil_resistance", "privileged", "squared_error"):
+        for name in (
+            "include_coil_resistance",
+            "privileged",
+            "squared_error",
+            "include_supply_pressure",
+        ):
             set_(self, name, _bool(name, getattr(self, name)))
         set_(self, "history", _int("history", self.history, 0, MAX_HISTORY))
         set_(

@@ -209,6 +209,40 @@ def test_reference_history_holds_the_past_references() -> None:
         np.testing.assert_allclose(obs[-3:], expected, atol=1e-7)
 
 
+def test_supply_pressure_reading_is_exact_and_changes_nothing_else() -> None:
+    """``include_supply_pressure`` appends (P_sup − P_atm)/(P_sup,0 − P_atm) of the episode's
+    plant (float32 of it, 1e-6), constant within an episode, 1 on the nominal plant; it draws
+    nothing, so the other entries, rewards and states equal an env without it bit for bit."""
+    kw = {"randomization": "default", "history": 2, "reference_history": 2}
+    env = PneumoActuatorEnv(include_supply_pressure=True, **kw)
+    plain = PneumoActuatorEnv(**kw)
+    layout = env.observation_layout
+    assert layout.supply_pressure_slice == slice(plain.observation_layout.size, layout.size)
+    assert layout == ObservationLayout.from_env_kwargs({"include_supply_pressure": True, **kw})
+    b = env.options.params
+    readings = set()
+    for seed in range(4):
+        obs, info = env.reset(seed=seed)
+        ref, ref_info = plain.reset(seed=seed)
+        p_sup = info["episode_params"]["supply_pressure_pa"]
+        assert 7.0e5 <= p_sup <= 8.5e5  # the default plant set's range
+        expected = (p_sup - b.atmospheric_pressure_pa) / (
+            b.supply_pressure_pa - b.atmospheric_pressure_pa
+        )
+        readings.add(round(expected, 6))
+        for t in range(20):
+            assert obs[-1] == pytest.approx(expected, abs=1e-6)
+            np.testing.assert_array_equal(obs[:-1], ref)
+            u = np.array([0.6 if t % 4 < 2 else -0.6], np.float32)
+            obs, r, *_ = env.step(u)
+            ref, r_plain, *_ = plain.step(u)
+            assert r == r_plain
+    assert len(readings) == 4  # every episode draws its own supply pressure
+    nominal = PneumoActuatorEnv(include_supply_pressure=True)
+    obs, _ = nominal.reset(seed=0)
+    assert obs[-1] == pytest.approx(1.0, abs=1e-7)
+
+
 def test_reset_options() -> None:
     env = PneumoActuatorEnv()
     obs, _ = env.reset(seed=0, options={"initial_position": 0.25, "reference": [0.6] * 10})

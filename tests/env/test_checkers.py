@@ -37,6 +37,7 @@ OPTION_SETS = [
     {},
     {"history": 3, "include_coil_resistance": True, "privileged": True},
     {"reference_history": 4, "history": 1},
+    {"include_supply_pressure": True, "randomization": "default"},
     {"sensor_noise_std": 0.01, "quantization_step": 0.001, "squared_error": True},
     {"action_mode": "two_channel", "history": 2},
 ]
