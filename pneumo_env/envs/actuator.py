@@ -90,9 +90,9 @@ class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
     entries with ``privileged=True``; the supply-pressure reading (exact, once per episode;
     not a thesis input, a tank-pressure sensor's) with ``include_supply_pressure=True``.
     Privileged bounds: pressure [-0.5, 1.5], position [-0.1, 1.1], velocity [-1, 1], lifts
-    [-0.5, 1.5], currents [-1, 2]. Privileged entries
-    are meant for an asymmetric actor-critic's critic. The coil resistance is measured once
-    per episode, as the ECU would at an end stop (thesis 5.2), with 1 % relative noise.
+    [-0.5, 1.5], currents [-1, 2]. Privileged entries are meant for an asymmetric
+    actor-critic's critic. The coil resistance is measured once per episode, as the ECU
+    would at an end stop (thesis 5.2), with 1 % relative noise.
 
     ## Rewards
 

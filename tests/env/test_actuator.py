@@ -212,7 +212,7 @@ def test_reference_history_holds_the_past_references() -> None:
 def test_supply_pressure_reading_is_exact_and_changes_nothing_else() -> None:
     """``include_supply_pressure`` appends (P_sup − P_atm)/(P_sup,0 − P_atm) of the episode's
     plant (float32 of it, 1e-6), constant within an episode, 1 on the nominal plant; it draws
-    nothing, so the other entries, rewards and states equal an env without it bit for bit."""
+    nothing, so the other entries and the rewards equal an env without it bit for bit."""
     kw = {"randomization": "default", "history": 2, "reference_history": 2}
     env = PneumoActuatorEnv(include_supply_pressure=True, **kw)
     plain = PneumoActuatorEnv(**kw)
@@ -223,7 +223,7 @@ def test_supply_pressure_reading_is_exact_and_changes_nothing_else() -> None:
     readings = set()
     for seed in range(4):
         obs, info = env.reset(seed=seed)
-        ref, ref_info = plain.reset(seed=seed)
+        ref, _ = plain.reset(seed=seed)
         p_sup = info["episode_params"]["supply_pressure_pa"]
         assert 7.0e5 <= p_sup <= 8.5e5  # the default plant set's range
         expected = (p_sup - b.atmospheric_pressure_pa) / (
