@@ -14,7 +14,8 @@ on openings (the interval above zero). Then the agent's mean error / openings pe
 family next to the best controller value of each metric in that family.
 
 ``--add FOLDER`` joins another suite folder's rows (the same seeds, e.g. the oracle's own
-TEST run); a checked policy with no rows in ``paired.csv`` (any policy, e.g. the oracle) is
+TEST run); a checked policy with no rows in ``paired.csv`` (any policy, e.g. the oracle; a
+folder without ``paired.csv``, from a run of controllers and oracles only, has none) is
 paired with the controllers from the rows, as the suite pairs its agents
 (:func:`pneumo_env.evaluation.scoreboard.paired_rows`). The checked policies are not counted
 among the controllers.
@@ -45,7 +46,8 @@ def main() -> None:
     p.add_argument("--add", type=Path, action="append", default=[], metavar="FOLDER",
                    help="another suite folder whose rows.csv joins (same seeds)")  # fmt: skip
     args = p.parse_args()
-    paired = _read(args.folder / "paired.csv")
+    paired_csv = args.folder / "paired.csv"  # absent when the suite ran no agent or table
+    paired = _read(paired_csv) if paired_csv.exists() else []
     rows = _read(args.folder / "rows.csv")
     for extra in args.add:
         rows += _read(extra / "rows.csv")

@@ -88,7 +88,8 @@ def test_goal_check_pairs_a_policy_from_the_rows_as_the_suite_does(
 ) -> None:
     """A policy without rows in paired.csv (here an agent whose paired rows are removed, and
     whose rows come from a second folder through ``--add``) is paired with the controllers
-    from the rows: the table equals the one from the suite's own paired.csv."""
+    from the rows: the table equals the one from the suite's own paired.csv, with the other
+    paired rows or with no paired.csv at all."""
     import shutil
 
     board = Path(__file__).resolve().parents[2] / "docs" / "scoreboard"
@@ -119,6 +120,9 @@ def test_goal_check_pairs_a_policy_from_the_rows_as_the_suite_does(
     goal_check.main()
     got = capsys.readouterr().out
     assert got == want and "| pid | 64 |" in got
+    (main / "paired.csv").unlink()  # a suite run of controllers and oracles writes none
+    goal_check.main()
+    assert capsys.readouterr().out == want
 
 
 def test_pulse_stats_counts_pulses_flips_and_hold_openings() -> None:
