@@ -204,10 +204,13 @@ def period(y, p, duty_sup, duty_exh, seg0, t, steps, quiet_ok, counts, cost, wei
 
 
 @njit(cache=True, error_model="numpy")
-def finish_cost(y, counts, p, reference_m, u, seg0, t, steps, quiet_ok, hold, horizon, weight,
-                bound, index, best_index, scratch):  # fmt: skip
+def finish_cost(y, counts, p, reference_m, rate_m, u, seg0, t, steps, quiet_ok, hold, horizon,
+                weight, bound, index, best_index, scratch):  # fmt: skip
     """J(u) from a loop state inside period 1 (see :func:`period`); ``y`` and ``counts`` are
-    advanced in place. Returns inf if the candidate stopped early (it cannot be chosen)."""
+    advanced in place. Returns inf if the candidate stopped early (it cannot be chosen).
+
+    The reference at the end of period k is ``reference_m + k·rate_m`` clipped to the stroke
+    (``rate_m`` 0: the present reference held; the sum is then exactly ``reference_m``)."""
     stroke = p[L.PC_X_CYL_MAX]
     duty_sup, duty_exh = max(u, 0.0), max(-u, 0.0)
     cost = 0.0
@@ -222,7 +225,8 @@ def finish_cost(y, counts, p, reference_m, u, seg0, t, steps, quiet_ok, hold, ho
         if status < 0:
             cost = FAILED_COST
             break
-        cost += abs(reference_m - y[L.X_CYL]) / stroke
+        r = min(max(reference_m + (k + 1) * rate_m, 0.0), stroke)
+        cost += abs(r - y[L.X_CYL]) / stroke
         if can_stop(cost, counts[0] + counts[1], weight, bound, index[0] > best_index):
             return np.inf
         k += 1
@@ -253,9 +257,11 @@ def _scratch():
 
 
 @njit(cache=True, error_model="numpy")
-def choose_row(y0, p, reference_m, candidates, hold, horizon, weight, first, prune, costs):
+def choose_row(y0, p, reference_m, rate_m, candidates, hold, horizon, weight, first, prune,
+               costs):  # fmt: skip
     """Index of the candidate with the smallest J from state ``y0`` (not modified); ties: the
-    lower index. ``first``: the candidate to evaluate first (e.g. the previous choice).
+    lower index. ``first``: the candidate to evaluate first (e.g. the previous choice);
+    ``rate_m``: the reference's assumed change per period [m] (:func:`finish_cost`).
 
     ``costs`` (one per candidate) receives each J, inf for a candidate stopped early;
     ``prune`` False switches early termination off (every J complete; for tests).
@@ -283,8 +289,9 @@ def choose_row(y0, p, reference_m, candidates, hold, horizon, weight, first, pru
         done[c] = True
         one[0] = c
         costs[c] = finish_cost(
-            y0.copy(), np.zeros(2, dtype=np.int64), p, reference_m, u, 0, 0.0, 0, True, hold,
-            horizon, weight, best_cost if prune else np.inf, one, best if prune else m, scratch,
+            y0.copy(), np.zeros(2, dtype=np.int64), p, reference_m, rate_m, u, 0, 0.0, 0, True,
+            hold, horizon, weight, best_cost if prune else np.inf, one, best if prune else m,
+            scratch,
         )  # fmt: skip
         if better(costs[c], c, best_cost, best):
             best_cost, best = costs[c], c
@@ -317,7 +324,7 @@ def choose_row(y0, p, reference_m, candidates, hold, horizon, weight, first, pru
             if j < forked:
                 one[0] = c
                 costs[c] = finish_cost(
-                    forks[j, : L.N_STATE].copy(), fork_counts[j].copy(), p, reference_m,
+                    forks[j, : L.N_STATE].copy(), fork_counts[j].copy(), p, reference_m, rate_m,
                     candidates[c], 1, forks[j, FORK_T], int(forks[j, FORK_STEPS]),
                     forks[j, FORK_QUIET] > 0.5, hold, horizon, weight,
                     best_cost if prune else np.inf, one, best if prune else m, scratch,
@@ -332,28 +339,31 @@ def choose_row(y0, p, reference_m, candidates, hold, horizon, weight, first, pru
 
 
 @njit(cache=True, error_model="numpy")
-def choose_serial(states, ps, references_m, candidates, hold, horizon, weight, first, chosen):
+def choose_serial(states, ps, references_m, rates_m, candidates, hold, horizon, weight, first,
+                  chosen):  # fmt: skip
     """:func:`choose_row` for every row, one after the other; result in ``chosen``."""
     costs = np.empty(candidates.shape[0])
     for r in range(states.shape[0]):
         chosen[r] = choose_row(
-            states[r], ps[r], references_m[r], candidates, hold, horizon, weight, first[r],
+            states[r], ps[r], references_m[r], rates_m[r], candidates, hold, horizon, weight,
+            first[r],
             True, costs,
         )  # fmt: skip
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
-def choose_parallel(states, ps, references_m, candidates, hold, horizon, weight, first, chosen):
+def choose_parallel(states, ps, references_m, rates_m, candidates, hold, horizon, weight, first,
+                    chosen):  # fmt: skip
     """:func:`choose_row` for every row, rows in parallel (``numba.prange``)."""
     for r in prange(states.shape[0]):
         chosen[r] = choose_row(
-            states[r], ps[r], references_m[r], candidates, hold, horizon, weight, first[r],
-            True, np.empty(candidates.shape[0]),
+            states[r], ps[r], references_m[r], rates_m[r], candidates, hold, horizon, weight,
+            first[r], True, np.empty(candidates.shape[0]),
         )  # fmt: skip
 
 
 @njit(cache=True, error_model="numpy")
-def reference_costs(y0, p, reference_m, candidates, hold, horizon, weight, out):
+def reference_costs(y0, p, reference_m, rate_m, candidates, hold, horizon, weight, out):
     """J of every candidate, each simulated over the whole horizon (no saving): the cost
     the oracle minimises, for analysis and tests."""
     scratch = _scratch()
@@ -361,8 +371,8 @@ def reference_costs(y0, p, reference_m, candidates, hold, horizon, weight, out):
     for c in range(candidates.shape[0]):
         one[0] = c
         out[c] = finish_cost(
-            y0.copy(), np.zeros(2, dtype=np.int64), p, reference_m, candidates[c], 0, 0.0, 0,
-            True, hold, horizon, weight, np.inf, one, candidates.shape[0], scratch,
+            y0.copy(), np.zeros(2, dtype=np.int64), p, reference_m, rate_m, candidates[c], 0, 0.0,
+            0, True, hold, horizon, weight, np.inf, one, candidates.shape[0], scratch,
         )  # fmt: skip
 
 

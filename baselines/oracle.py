@@ -8,17 +8,18 @@ PWM period, for every row (environment) and every candidate signed duty u of the
 of the present state: ``hold_periods`` periods at u (default 1), then both valves shut, to a
 horizon of ``horizon`` periods (default 8, 160 ms), and scores
 
-    J(u) = Σ_{k=1..horizon} |r − x_k| / stroke  +  w_open · openings(u)
+    J(u) = Σ_{k=1..horizon} |r_k − x_k| / stroke  +  w_open · openings(u)
 
-with r the reference *held at its present value* (the oracle does not see the future
-reference), x_k the true piston position at the end of period k and openings(u) the valve
-openings the plant counts in the horizon (w_open = ``opening_weight``, default 0.02, in
-fraction of stroke × period per opening). It applies the u with the smallest J; ties go to
-the candidate first in the order of increasing |u| (a stable sort of the configured grid:
-on the default grid −u before +u), so u = 0 wins every tie with it. The search is exact but
-cheap (:mod:`baselines.lookahead`: early termination, a shared on-phase per valve, rows
-optionally in parallel): it returns the choice of simulating all candidates in full, bit
-for bit.
+with r_k the reference *held at its present value* r (the oracle does not see the future
+reference; with ``reference_model="ramp"`` r_k = r + k·d, d the rate of the last two
+changes, see :class:`OracleConfig`), x_k the true piston position at the end of period k and
+openings(u) the valve openings the plant counts in the horizon (w_open = ``opening_weight``,
+default 0.02, in fraction of stroke × period per opening). It applies the u with the
+smallest J; ties go to the candidate first in the order of increasing |u| (a stable sort of
+the configured grid: on the default grid −u before +u), so u = 0 wins every tie with it. The
+search is exact but cheap (:mod:`baselines.lookahead`: early termination, a shared on-phase
+per valve, rows optionally in parallel): it returns the choice of simulating all candidates
+in full, bit for bit.
 
 What it is not: an upper bound
 ------------------------------
@@ -26,7 +27,8 @@ J is a receding-horizon surrogate, not the scoreboard's metric, so other control
 beat the oracle on (4.1)/(4.2):
 
 * it does not see the future reference: while the reference ramps it plans for a
-  constant one, and it cannot start a move before a step;
+  constant one (``reference_model="ramp"`` extrapolates the last changes instead), and it
+  cannot start a move before a step;
 * its horizon is short (8 periods) and its plan is one pulse then coasting: a sequence of
   pulses, or a pulse whose benefit shows after 160 ms, is invisible to it;
 * its grid is coarse (0.05 duty) where it matters: a valve opens only above ≈ 0.2-0.3 duty,
@@ -88,6 +90,7 @@ PLANT_GROUPS = ("supply_pressure", "friction")
 """The randomised plant-level groups: ``supply_pressure_pa``; the cylinder's static, Coulomb
 and viscous friction (``friction_scale``)."""
 GROUPS = (*VALVE_GROUPS, *PLANT_GROUPS)
+REFERENCE_MODELS = ("hold", "ramp")
 PLAN_ON = ("true", "nominal", "coils", *(f"nominal_{g}" for g in GROUPS))
 
 
@@ -107,6 +110,14 @@ class OracleConfig:
     """``(lo, hi, step)``: also try ±lo, ±(lo + step), …, ±hi [-] (empty: off). The valves
     open only above ≈ 0.2-0.3 duty, so where the piston's response is steepest the default
     0.05 grid is coarse; ``(0.15, 0.40, 0.01)`` adds 40 candidates there."""
+    reference_model: str = "hold"
+    """The reference it plans for over the horizon: ``"hold"`` (the present reference held;
+    the default, and the oracle of every result before it) or ``"ramp"`` (extrapolated at
+    the rate d = minmod(r − r₋₁, r₋₁ − r₋₂): the smaller of the last two changes per period
+    if they have the same sign, else 0, so a step is held, not extrapolated; r_k = r + k·d,
+    clipped to the stroke). The ramp uses only past set-points, which the ECU knows: an agent
+    observing ``reference_history`` 2 has the same information. It suits a short horizon:
+    the plan is one pulse then coasting, which cannot follow a ramp for long."""
     plan_on: str = "true"
     """The parameters it plans with: ``"true"`` (the episode's randomised plant),
     ``"nominal"`` (the env's base parameters, the centre of its randomisation, with the true
@@ -125,6 +136,10 @@ class OracleConfig:
         check_field(o, "horizon", self.horizon, 1, 1000)
         check_field(o, "hold_periods", self.hold_periods, 1, self.horizon)
         check_field(o, "opening_weight", self.opening_weight, 0.0, 1e6)
+        if self.reference_model not in REFERENCE_MODELS:
+            raise ValueError(
+                f"{o}.reference_model={self.reference_model!r} must be one of {REFERENCE_MODELS}"
+            )
         if self.plan_on not in PLAN_ON:
             raise ValueError(f"{o}.plan_on={self.plan_on!r} must be one of {PLAN_ON}")
         if self.fine_band:
@@ -145,6 +160,11 @@ class OracleConfig:
             band = lo + step * np.arange(int(np.floor((hi - lo) / step + 1e-9)) + 1)
             values |= set(np.round(np.concatenate([band, -band]), 6).tolist())
         return np.array(sorted(values), dtype=np.float64)
+
+
+def minmod(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The smaller of ``a`` and ``b`` in magnitude where they have the same sign, else 0."""
+    return np.where(a * b > 0.0, np.sign(a) * np.minimum(np.abs(a), np.abs(b)), 0.0)
 
 
 def _with_groups(into: PlantParams, source: PlantParams, groups: Sequence[str]) -> PlantParams:
@@ -183,8 +203,10 @@ class OracleController(ClassicController):
     """
 
     name = "oracle"
-    state_columns = ("previous_choice",)
-    """The candidate chosen last period (evaluated first: it only speeds up the search)."""
+    state_columns = ("previous_choice", "previous_reference", "previous_change")
+    """The candidate chosen last period (evaluated first: it only speeds up the search), the
+    last period's reference [stroke] (NaN at an episode's start) and its change from the one
+    before [stroke] (``reference_model`` "ramp" extrapolates from them)."""
 
     def __init__(
         self,
@@ -208,6 +230,9 @@ class OracleController(ClassicController):
         self._plan_cache: dict[int, tuple[Any, Any, PlantParams]] = {}
         """``plan_on`` other than "true" and "nominal": id(true parameters) -> (true, base, planned
         parameters)."""
+
+    def _initial_state(self) -> np.ndarray:
+        return np.array([0.0, np.nan, 0.0])  # no previous reference at an episode's start
 
     def observe(self, env: Any, info: dict[str, Any]) -> None:
         """Take the true states from ``info["state"]`` and the parameters from ``env``
@@ -279,14 +304,21 @@ class OracleController(ClassicController):
             raise ValueError(f"observe() gave {self._states.shape[0]} plant states for {n} rows")
         state[starts] = self._initial
         c = self.config
-        reference_m = obs[:, self.layout.reference].astype(np.float64) * self._ps[:, L.PC_X_CYL_MAX]
+        reference = obs[:, self.layout.reference].astype(np.float64)
+        reference_m = reference * self._ps[:, L.PC_X_CYL_MAX]
+        change = reference - state[:, 1]
+        change = np.where(np.isnan(change), 0.0, change)
+        rate_m = np.zeros(n)
+        if c.reference_model == "ramp":
+            rate_m = minmod(change, state[:, 2]) * self._ps[:, L.PC_X_CYL_MAX]
+        state[:, 1], state[:, 2] = reference, change
         first = state[:, 0].astype(np.int64)
         chosen = np.empty(n, dtype=np.int64)
         parallel = self.parallel and n > 1 and numba.get_num_threads() > 1
         choose = choose_parallel if parallel else choose_serial
         choose(
-            self._states, self._ps, reference_m, self._candidates, c.hold_periods, c.horizon,
-            c.opening_weight, first, chosen,
+            self._states, self._ps, reference_m, rate_m, self._candidates, c.hold_periods,
+            c.horizon, c.opening_weight, first, chosen,
         )  # fmt: skip
         state[:, 0] = chosen
         out[:, 0] = self._candidates[chosen]  # on the grid, inside [−1, 1]

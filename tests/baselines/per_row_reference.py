@@ -281,8 +281,11 @@ ROW_CONTROLLERS = {
 }
 
 
-def lookahead_costs(y0, p, reference_m, candidates, hold, horizon, opening_weight, out):
-    """The old oracle kernel's loop (there under numba, here in Python: the same arithmetic)."""
+def lookahead_costs(y0, p, reference_m, candidates, hold, horizon, opening_weight, out,
+                    rate_m=0.0):  # fmt: skip
+    """The old oracle kernel's loop (there under numba, here in Python: the same arithmetic);
+    ``rate_m`` != 0: the reference at the end of period k is r + k·rate_m, clipped to the
+    stroke (``reference_model="ramp"``)."""
     counts = np.zeros(2, dtype=np.int64)
     trace = np.empty((0, N_TRACE_COLS))
     ntrace = np.zeros(1, dtype=np.int64)
@@ -299,7 +302,8 @@ def lookahead_costs(y0, p, reference_m, candidates, hold, horizon, opening_weigh
             if step_period(y, p, ds, de, counts, trace, ntrace) < 0:
                 cost = 1e300
                 break
-            cost += abs(reference_m - y[L.X_CYL]) / stroke
+            r = min(max(reference_m + (k + 1) * rate_m, 0.0), stroke)
+            cost += abs(r - y[L.X_CYL]) / stroke
         out[c] = cost + opening_weight * (counts[0] + counts[1])
 
 

@@ -58,22 +58,26 @@ def recorded_run(o: int):
     return states, ps, DATA[f"oracle{o}_reference"], DATA[f"oracle{o}_duty"]
 
 
-def full_costs(config: OracleConfig, y0: np.ndarray, p: np.ndarray, ref_m: float) -> np.ndarray:
+def full_costs(
+    config: OracleConfig, y0: np.ndarray, p: np.ndarray, ref_m: float, rate_m: float = 0.0
+) -> np.ndarray:
     """The old loop's J of every candidate (each simulated over the whole horizon)."""
     cands = REF.sorted_candidates(config)
     costs = np.empty(len(cands))
     c = config
-    REF.lookahead_costs(y0, p, ref_m, cands, c.hold_periods, c.horizon, c.opening_weight, costs)
+    REF.lookahead_costs(y0, p, ref_m, cands, c.hold_periods, c.horizon, c.opening_weight, costs,
+                        rate_m)  # fmt: skip
     return costs
 
 
-def fast(config: OracleConfig, y0, p, ref_m, first: int = 0, prune: bool = True):
+def fast(config: OracleConfig, y0, p, ref_m, first: int = 0, prune: bool = True,
+         rate_m: float = 0.0):  # fmt: skip
     """(choice, costs) of the fast search."""
     cands = REF.sorted_candidates(config)
     costs = np.empty(len(cands))
     c = config
-    best = choose_row(y0, p, ref_m, cands, c.hold_periods, c.horizon, c.opening_weight, first,
-                      prune, costs)  # fmt: skip
+    best = choose_row(y0, p, ref_m, rate_m, cands, c.hold_periods, c.horizon, c.opening_weight,
+                      first, prune, costs)  # fmt: skip
     return best, costs
 
 
@@ -114,8 +118,8 @@ def test_choice_equals_recorded_oracle(o: int, run: dict) -> None:
     c = config
     for first in (np.zeros(n, np.int64), rng.integers(0, len(cands), n)):
         chosen = np.empty(n, dtype=np.int64)
-        choose_serial(states, ps, ref_m, cands, c.hold_periods, c.horizon, c.opening_weight,
-                      first, chosen)  # fmt: skip
+        choose_serial(states, ps, ref_m, np.zeros(n), cands, c.hold_periods, c.horizon,
+                      c.opening_weight, first, chosen)  # fmt: skip
         assert np.array_equal(cands[chosen].astype(np.float32), duties)
     assert len(np.unique(duties)) >= 3  # the episodes hold, move and saturate
 
@@ -202,8 +206,9 @@ def test_parallel_rows_equal_serial_rows() -> None:
     cands = REF.sorted_candidates(OracleConfig())
     first = np.random.default_rng(2).integers(0, len(cands), len(states))
     a, b = np.empty(len(states), np.int64), np.empty(len(states), np.int64)
-    choose_serial(states, ps, ref_m, cands, 1, 8, 0.02, first, a)
-    choose_parallel(states, ps, ref_m, cands, 1, 8, 0.02, first, b)
+    rates = np.random.default_rng(3).normal(0.0, 2e-4, len(states))  # ramps of ±0.5 stroke/s
+    choose_serial(states, ps, ref_m, rates, cands, 1, 8, 0.02, first, a)
+    choose_parallel(states, ps, ref_m, rates, cands, 1, 8, 0.02, first, b)
     assert np.array_equal(a, b)
 
 
@@ -464,3 +469,101 @@ def test_every_repository_oracle_config_builds() -> None:
     assert len(files) >= 8
     for f in files:
         assert isinstance(make_policy("oracle", f), OracleController), f
+
+
+RAMP_VARIANTS = [{}, {"horizon": 2, "opening_weight": 0.01}, VARIANTS[0]]
+
+
+@pytest.mark.parametrize("variant", RAMP_VARIANTS)
+def test_ramp_costs_and_choice_equal_the_full_simulation(variant: dict) -> None:
+    """With a reference rate the fast search is still exact: every J (no early termination)
+    equals the full simulation's against r + k·rate, bit for bit, and the pruned choice is
+    its first minimum; a rate of 0 gives the held reference's costs."""
+    config = OracleConfig(**variant)
+    rng = np.random.default_rng(5)
+    moved = 0
+    for y0, p, ref_m in sample_states(step=25):
+        rate_m = float(rng.normal(0.0, 0.02)) * p[L.PC_X_CYL_MAX]  # ±2 % of stroke per period
+        want = full_costs(config, y0, p, ref_m, rate_m)
+        best, got = fast(config, y0, p, ref_m, prune=False, rate_m=rate_m)
+        assert np.array_equal(got.view(np.int64), want.view(np.int64))
+        assert best == int(np.argmin(want))
+        pruned, _ = fast(config, y0, p, ref_m, first=int(rng.integers(0, len(want))),
+                         rate_m=rate_m)  # fmt: skip
+        assert pruned == best
+        held = full_costs(config, y0, p, ref_m)
+        assert np.array_equal(fast(config, y0, p, ref_m, prune=False, rate_m=0.0)[1], held)
+        moved += int(np.argmin(held) != best)
+    assert moved > 0  # the rate changes some choices
+
+
+def test_minmod_rate_holds_steps_and_follows_ramps() -> None:
+    from baselines.oracle import minmod
+
+    a = np.array([0.02, 0.02, 0.1, 0.0, -0.03, 0.01, -0.01])
+    b = np.array([0.02, 0.01, 0.0, 0.1, -0.01, -0.01, 0.0])
+    np.testing.assert_array_equal(minmod(a, b), [0.02, 0.01, 0.0, 0.0, -0.01, 0.0, 0.0])
+
+
+def test_ramp_oracle_plans_on_the_minmod_of_the_last_two_reference_changes() -> None:
+    """reference_model="ramp" on the vector env (randomised plants, an autoreset inside):
+    each row's duty is the full simulation's argmin against r + k·d with d the minmod of
+    that row's last two reference changes, 0 in an episode's first two periods."""
+    config = OracleConfig(reference_model="ramp", horizon=3, opening_weight=0.01)
+    env = gym.make_vec(
+        "PneumoActuatorRandomized-v1", num_envs=2, max_episode_steps=20,
+        reference={"type": "sine", "frequency_range_hz": (0.5, 1.0)},
+    )  # fmt: skip
+    cands = REF.sorted_candidates(config)
+    oracle = OracleController(config).bind(env)
+    obs, info = env.reset(seed=6)
+    starts = np.ones(2, dtype=bool)
+    history = [[], []]
+    ramped = 0
+    for _ in range(30):
+        oracle.observe(env, info)
+        action, _ = oracle.predict(obs, None, starts, True)
+        for i in range(2):
+            history[i] = [] if starts[i] else history[i]
+            history[i].append(float(obs[i, 1]))
+            r = history[i][-3:]
+            d = 0.0
+            if len(r) == 3:
+                d = float(minmod_scalar(r[2] - r[1], r[1] - r[0]))
+            ramped += int(d != 0.0)
+            state = np.array([info["state"][name][i] for name in L.STATE_NAMES])
+            p = env.params[i].to_array()
+            costs = np.empty(len(cands))
+            REF.lookahead_costs(state, p, r[-1] * p[L.PC_X_CYL_MAX], cands, 1, 3, 0.01, costs,
+                                d * p[L.PC_X_CYL_MAX])  # fmt: skip
+            assert action[i, 0] == np.float32(cands[int(np.argmin(costs))])
+        obs, _, term, trunc, info = env.step(action)
+        starts = term | trunc
+    env.close()
+    assert ramped > 20
+
+
+def minmod_scalar(a: float, b: float) -> float:
+    return float(np.sign(a) * min(abs(a), abs(b))) if a * b > 0.0 else 0.0
+
+
+def test_ramp_oracle_tracks_a_sine_better_than_the_held_reference() -> None:
+    """Behaviour: on a 1 Hz sine of 0.2 stroke amplitude (nominal plant, 10 s) the ramp
+    planner over 2 periods has less than half the held-reference planner's mean error with no
+    more openings (measured 0.68 % / 368 against 1.76 % / 417), and a bad model is named."""
+    from pneumo_env.evaluation.runner import run_episode
+
+    ref = {"type": "sine", "frequency_range_hz": (1.0, 1.0), "amplitude_range": (0.2, 0.2),
+           "offset_range": (0.5, 0.5)}  # fmt: skip
+    out = {}
+    for model in ("hold", "ramp"):
+        config = OracleConfig(reference_model=model, horizon=2, opening_weight=0.01,
+                              fine_band=FINE)  # fmt: skip
+        tr = run_episode(OracleController(config), "PneumoActuator-v1", seed=0, n_steps=500,
+                         env_kwargs={"reference": ref})  # fmt: skip
+        err = float(np.mean(np.abs(tr.reference - tr.position)))
+        out[model] = err, int(tr.supply_openings.sum() + tr.exhaust_openings.sum())
+    assert out["ramp"][0] < 0.5 * out["hold"][0]
+    assert out["ramp"][1] <= out["hold"][1]
+    with pytest.raises(ValueError, match="reference_model='quadratic'"):
+        OracleConfig(reference_model="quadratic")
