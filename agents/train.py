@@ -137,6 +137,10 @@ class TrainConfig:
     ones, e.g. ``env_kwargs.reference_history``); the saved network is widened with zero
     weights for them (:mod:`agents.widen`), so training starts from the same policy and value.
     The optimiser starts afresh."""
+    anchor_weight: float = 0.0
+    """With ``init_from`` (PPO): train on the reward minus ``anchor_weight · |a − a⁰(obs)|``,
+    a⁰ the ``init_from`` policy's deterministic action (:mod:`agents.anchor`): leaving the
+    start costs where it does not pay [reward per unit duty]. 0: no anchor."""
     residual: dict[str, Any] | None = None
     """Residual RL (:mod:`agents.residual`): ``{"base": name, "scale": s}`` trains a correction
     on top of that controller, in training and in evaluation; None: the agent acts alone."""
@@ -173,6 +177,14 @@ class TrainConfig:
             if self.init_from is None or self.algo != "ppo":
                 raise UserError("TrainConfig.init_log_std needs init_from and algo='ppo'")
             check_range(o, "init_log_std", self.init_log_std, -10.0, 2.0)
+        check_range(o, "anchor_weight", self.anchor_weight, 0.0, 1e6)
+        if self.anchor_weight > 0.0 and (
+            self.init_from is None or self.algo != "ppo" or self.init_widen or self.normalize_obs
+        ):
+            raise UserError(
+                f"TrainConfig.anchor_weight={self.anchor_weight!r} needs init_from and algo='ppo', "
+                "without init_widen or normalize_obs (the anchor acts on the saved model's inputs)"
+            )
         if not self.name or "/" in self.name or self.name in (".", ".."):
             raise UserError(f"TrainConfig.name={self.name!r} must be a folder name (no '/')")
         if not self.eval_seeds:
@@ -453,6 +465,11 @@ def train(cfg: TrainConfig) -> Path:
         ]
         venv = (DummyVecEnv if cfg.vec_env == "dummy" else SubprocVecEnv)(fns)
         venv.seed(cfg.seed)
+    if cfg.anchor_weight > 0.0:  # inside VecMonitor's statistics: they keep the env's reward
+        from agents.anchor import AnchorVecEnv
+
+        anchor = PPO.load(cfg.init_from, device="cpu").policy
+        venv = AnchorVecEnv(venv, anchor, cfg.anchor_weight)
     if cfg.normalize_obs:
         venv = VecNormalize(venv, norm_obs=True, norm_reward=False)
 
