@@ -465,7 +465,7 @@ def train(cfg: TrainConfig) -> Path:
         ]
         venv = (DummyVecEnv if cfg.vec_env == "dummy" else SubprocVecEnv)(fns)
         venv.seed(cfg.seed)
-    if cfg.anchor_weight > 0.0:  # inside VecMonitor's statistics: they keep the env's reward
+    if cfg.anchor_weight > 0.0:  # outside (Vec)Monitor: episode statistics keep the env reward
         from agents.anchor import AnchorVecEnv
 
         anchor = PPO.load(cfg.init_from, device="cpu").policy

@@ -30,7 +30,8 @@ def test_penalty_is_weight_times_deviation_from_the_anchor_on_the_acted_observat
     zero = AnchorVecEnv(free, LinearAnchor(), 0.0)
     for env in (plain, anchored, zero):
         env.seed(5)
-    obs_p, obs_a, obs_z = plain.reset(), anchored.reset(), zero.reset()
+    obs_p, obs_a = plain.reset(), anchored.reset()
+    zero.reset()
     rng = np.random.default_rng(0)
     ends = 0
     for _ in range(20):
@@ -42,7 +43,7 @@ def test_penalty_is_weight_times_deviation_from_the_anchor_on_the_acted_observat
         zero.step_async(actions)
         obs_p, r_p, d_p, _ = plain.step_wait()
         obs_a, r_a, d_a, info_a = anchored.step_wait()
-        obs_z, r_z, _, _ = zero.step_wait()
+        _, r_z, _, _ = zero.step_wait()
         np.testing.assert_array_equal(d_p, d_a)
         np.testing.assert_allclose(r_p - r_a, expected[:, 0], rtol=1e-6, atol=1e-6)
         np.testing.assert_allclose([i["anchor_penalty"] for i in info_a], expected[:, 0], rtol=1e-6)
