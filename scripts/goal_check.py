@@ -10,7 +10,8 @@ Reads ``paired.csv`` and ``rows.csv`` of a suite output folder. For each agent a
 controller (every policy not named ``agent:``/``table:``), over the family × plant-set cells:
 how many cells the agent is significantly better on both metrics (both paired 95 % intervals
 below zero, the suite's ``better_on_both``), and how many it is significantly worse on error or
-on openings (the interval above zero). Then the agent's mean error / openings per minute per
+on openings (the interval above zero); then the goal's own count: the cells where it is
+significantly better on both than every controller at once, per family. Then the agent's mean error / openings per minute per
 family next to the best controller value of each metric in that family.
 
 ``--add FOLDER`` joins another suite folder's rows (the same seeds, e.g. the oracle's own
@@ -37,6 +38,20 @@ from pneumo_env.evaluation.scoreboard import LEARNED_PREFIXES as LEARNED
 def _read(path: Path) -> list[dict]:
     with open(path, newline="") as fh:
         return list(csv.DictReader(fh))
+
+
+def goal_cells(paired: list[dict], agent: str, controllers: list[str]) -> dict:
+    """{family: {plant set: True if ``agent`` is significantly better on both metrics than
+    every controller of ``controllers`` in that cell}}; a cell missing a controller's pairing
+    is False."""
+    cells: dict = collections.defaultdict(dict)
+    for r in paired:
+        if r["candidate"] == agent and r["baseline"] in controllers:
+            cells[(r["reference"], r["plant_set"])][r["baseline"]] = r["better_on_both"] == "True"
+    out: dict = collections.defaultdict(dict)
+    for (family, plant_set), by in cells.items():
+        out[family][plant_set] = len(by) == len(controllers) and all(by.values())
+    return dict(out)
 
 
 def main() -> None:
@@ -88,6 +103,11 @@ def main() -> None:
             we = sum(worse(r, "mean_abs_error_pct") for r in mine)
             wo = sum(worse(r, "openings_per_min") for r in mine)
             print(f"| {c} | {len(mine)} | {both} | {we} | {wo} |")
+        at_once = goal_cells(paired, agent, controllers)
+        n_ok = sum(sum(v.values()) for v in at_once.values())
+        n_cells = sum(len(v) for v in at_once.values())
+        per = ", ".join(f"{f} {sum(v.values())}/{len(v)}" for f, v in at_once.items())
+        print(f"\nbetter on both than every controller at once: {n_ok} of {n_cells} cells ({per})")
         fam: dict = collections.defaultdict(lambda: collections.defaultdict(list))
         for r in rows:
             fam[r["reference"]][r["policy"]].append(

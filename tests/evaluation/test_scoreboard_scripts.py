@@ -125,6 +125,28 @@ def test_goal_check_pairs_a_policy_from_the_rows_as_the_suite_does(
     assert capsys.readouterr().out == want
 
 
+def test_goal_check_counts_a_cell_only_when_every_controller_is_beaten() -> None:
+    """The goal's count: a cell is met only if the agent is better on both than each of the
+    controllers there; one controller not beaten, or one missing, fails the cell."""
+    goal_check = _script("goal_check")
+
+    def row(family, plant_set, baseline, both):
+        return {"candidate": "agent:a", "baseline": baseline, "reference": family,
+                "plant_set": plant_set, "better_on_both": str(both)}  # fmt: skip
+
+    paired = [row("sine", "nominal", c, True) for c in ("pid", "fuzzy_i")]
+    paired += [row("sine", "harsh", "pid", True), row("sine", "harsh", "fuzzy_i", False)]
+    paired += [row("chirp", "nominal", "pid", True)]  # fuzzy_i not paired there
+    paired += [row("chirp", "harsh", c, True) for c in ("pid", "fuzzy_i")]
+    paired += [{**row("chirp", "harsh", "pid", False), "candidate": "agent:b"}]
+    got = goal_check.goal_cells(paired, "agent:a", ["pid", "fuzzy_i"])
+    assert got == {
+        "sine": {"nominal": True, "harsh": False},
+        "chirp": {"nominal": False, "harsh": True},
+    }
+    assert goal_check.goal_cells(paired, "agent:a", ["pid"])["sine"]["harsh"] is True
+
+
 def test_pulse_stats_counts_pulses_flips_and_hold_openings() -> None:
     """scripts/pulse_stats.py on hand-made traces of one episode: a step of the reference at
     period 10 (periods 0-4 and 10-14 are not holds: fewer than 5 unchanged periods before
