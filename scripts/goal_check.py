@@ -11,8 +11,9 @@ controller (every policy not named ``agent:``/``table:``), over the family × pl
 how many cells the agent is significantly better on both metrics (both paired 95 % intervals
 below zero, the suite's ``better_on_both``), and how many it is significantly worse on error or
 on openings (the interval above zero); then the goal's own count: the cells where it is
-significantly better on both than every controller at once, per family. Then the agent's mean error / openings per minute per
-family next to the best controller value of each metric in that family.
+significantly better on both than every controller at once, per family. Then the agent's
+mean error / openings per minute per family next to the best controller value of each metric
+in that family.
 
 ``--add FOLDER`` joins another suite folder's rows (the same seeds, e.g. the oracle's own
 TEST run); a checked policy with no rows in ``paired.csv`` (any policy, e.g. the oracle; a
