@@ -45,6 +45,9 @@ SOURCES = {
     "v1_dagger_h16_ppo": (
         "runs/v1_dagger_h16_l1_feat300_fine_big_ppo_kl_mix_std__opening_weight=0.25_s100"
     ),
+    "v1_dagger_anchor_ppo": (
+        "runs/v1_dagger_h16_l1_feat300_ramp_big_ppo_kl_mix_std_anchor_fw8__opening_weight=0.25_s100"
+    ),
 }
 """The run folder each demo agent ships from (the opening-weight sweep's trials keep their
 names in runs/; chosen on validation seeds, docs/agents.md)."""
