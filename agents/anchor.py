@@ -13,12 +13,15 @@ with a_t the (clipped) signed duty the learner applied and a⁰(o_t) the determi
 of the ``init_from`` policy on the same observation. It is the reward-level form of a KL
 penalty towards the start (for two Gaussians of equal width the KL is quadratic in the
 mean difference; the L1 form matches the L1-fitted students and keeps a zero-cost region at
-exact agreement). Only training sees it: evaluation, the learning curve's returns
-(``VecMonitor`` sits inside this wrapper) and the scoreboard use the env's reward.
+exact agreement). The weight may differ per sub-env (``TrainConfig.env_groups[j]
+.anchor_weight``: hold the start on some reference families, free it on others). Only
+training sees it: evaluation, the learning curve's returns (``VecMonitor`` sits inside this
+wrapper) and the scoreboard use the env's reward.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -31,15 +34,21 @@ class AnchorVecEnv(VecEnvWrapper):
     Args:
         venv: the training vector env (its observations are what ``anchor`` was trained on).
         anchor: an SB3 policy (``model.policy``) whose deterministic action is the anchor.
-        weight: penalty per unit of duty deviation [reward units per duty], >= 0.
+        weight: penalty per unit of duty deviation [reward units per duty], >= 0: one number
+            for every sub-env, or one per sub-env (a sequence of ``venv.num_envs`` numbers).
     """
 
-    def __init__(self, venv: VecEnv, anchor: Any, weight: float) -> None:
+    def __init__(self, venv: VecEnv, anchor: Any, weight: float | Sequence[float]) -> None:
         super().__init__(venv)
-        if not (np.isfinite(weight) and weight >= 0.0):
-            raise ValueError(f"AnchorVecEnv weight={weight!r} must be a finite number >= 0")
+        if np.ndim(weight) > 1 or (np.ndim(weight) == 1 and len(weight) != venv.num_envs):
+            raise ValueError(
+                f"AnchorVecEnv weight={weight!r}: one number or one per sub-env ({venv.num_envs})"
+            )
+        weights = np.broadcast_to(np.asarray(weight, np.float64), (venv.num_envs,)).copy()
+        if not (np.all(np.isfinite(weights)) and np.all(weights >= 0.0)):
+            raise ValueError(f"AnchorVecEnv weight={weight!r} must be finite numbers >= 0")
         self.anchor = anchor
-        self.weight = float(weight)
+        self.weight = weights
         self._obs: np.ndarray | None = None
         self._actions: np.ndarray | None = None
         low, high = venv.action_space.low, venv.action_space.high
@@ -63,7 +72,7 @@ class AnchorVecEnv(VecEnvWrapper):
         if self._obs is None or self._actions is None:
             raise RuntimeError("AnchorVecEnv.step_wait before reset and step_async")
         deviation = np.abs(self._actions - self.anchor_actions(self._obs))
-        penalty = self.weight * deviation.reshape(len(rewards), -1).sum(axis=1)
+        penalty = self.weight * deviation.reshape(len(rewards), -1).sum(axis=1)  # per sub-env
         for info, p in zip(infos, penalty, strict=True):
             info["anchor_penalty"] = float(p)
         self._obs = obs  # after an episode's end: the next episode's first observation

@@ -129,9 +129,10 @@ class TrainConfig:
     """Sub-env groups with their own env options: a list of ``{n_envs: k, env_kwargs: {...}}``
     whose ``n_envs`` sum to ``n_envs``; a group's ``env_kwargs`` replace those top-level keys
     of ``env_kwargs`` (e.g. another reference mixture and opening weight for some of the
-    envs, so the reward can price openings per reference family). Sub-envs are numbered
-    group after group and seeded ``seed``, ``seed + 1``, ... across them. None: every sub-env
-    has ``env_kwargs``."""
+    envs, so the reward can price openings per reference family); a group's optional
+    ``anchor_weight`` replaces the top-level ``anchor_weight`` for its sub-envs. Sub-envs are
+    numbered group after group and seeded ``seed``, ``seed + 1``, ... across them. None: every
+    sub-env has ``env_kwargs``."""
     init_widen: bool = False
     """With ``init_from`` (PPO): the env observes entries the saved model did not (new trailing
     ones, e.g. ``env_kwargs.reference_history``); the saved network is widened with zero
@@ -178,11 +179,14 @@ class TrainConfig:
                 raise UserError("TrainConfig.init_log_std needs init_from and algo='ppo'")
             check_range(o, "init_log_std", self.init_log_std, -10.0, 2.0)
         check_range(o, "anchor_weight", self.anchor_weight, 0.0, 1e6)
-        if self.anchor_weight > 0.0 and (
+        if self.env_groups is not None:
+            self._check_env_groups()
+        if max(self.anchor_weights()) > 0.0 and (
             self.init_from is None or self.algo != "ppo" or self.init_widen or self.normalize_obs
         ):
             raise UserError(
-                f"TrainConfig.anchor_weight={self.anchor_weight!r} needs init_from and algo='ppo', "
+                f"TrainConfig.anchor_weight={self.anchor_weights()!r} (per sub-env) needs "
+                "init_from and algo='ppo', "
                 "without init_widen or normalize_obs (the anchor acts on the saved model's inputs)"
             )
         if not self.name or "/" in self.name or self.name in (".", ".."):
@@ -194,8 +198,6 @@ class TrainConfig:
         lr = self.algo_kwargs.get("learning_rate") if isinstance(self.algo_kwargs, dict) else None
         if isinstance(lr, dict):
             LinearSchedule.from_config(lr)  # validates
-        if self.env_groups is not None:
-            self._check_env_groups()
         if self.residual is not None:
             from agents.residual import ResidualConfig
 
@@ -212,12 +214,13 @@ class TrainConfig:
             where = f"TrainConfig.env_groups[{j}]"
             if not isinstance(group, dict):
                 raise UserError(f"{where}={group!r} must be a mapping")
-            unknown = sorted(set(group) - {"n_envs", "env_kwargs"})
+            fields = ["anchor_weight", "env_kwargs", "n_envs"]
+            unknown = sorted(set(group) - set(fields))
             if unknown:
-                raise UserError(
-                    f"{where} has no field(s) {unknown}; fields: ['n_envs', 'env_kwargs']"
-                )
+                raise UserError(f"{where} has no field(s) {unknown}; fields: {fields}")
             check_int(where, "n_envs", group.get("n_envs"), 1)
+            if "anchor_weight" in group:
+                check_range(where, "anchor_weight", group["anchor_weight"], 0.0, 1e6)
             if not isinstance(group.get("env_kwargs", {}), dict):
                 raise UserError(f"{where}.env_kwargs={group['env_kwargs']!r} must be a mapping")
             total += group["n_envs"]
@@ -232,6 +235,16 @@ class TrainConfig:
         if self.env_groups is None:
             return [dict(self.env_kwargs)]
         return [{**self.env_kwargs, **g.get("env_kwargs", {})} for g in self.env_groups]
+
+    def anchor_weights(self) -> list[float]:
+        """The anchor weight of each sub-env, group after group (:mod:`agents.anchor`)."""
+        if self.env_groups is None:
+            return [float(self.anchor_weight)] * self.n_envs
+        return [
+            float(g.get("anchor_weight", self.anchor_weight))
+            for g in self.env_groups
+            for _ in range(int(g["n_envs"]))
+        ]
 
     def group_sizes(self) -> list[int]:
         """The number of sub-envs of each entry of :meth:`sub_env_kwargs`."""
@@ -465,11 +478,11 @@ def train(cfg: TrainConfig) -> Path:
         ]
         venv = (DummyVecEnv if cfg.vec_env == "dummy" else SubprocVecEnv)(fns)
         venv.seed(cfg.seed)
-    if cfg.anchor_weight > 0.0:  # outside (Vec)Monitor: episode statistics keep the env reward
+    if max(cfg.anchor_weights()) > 0.0:  # outside (Vec)Monitor: episodes keep the env reward
         from agents.anchor import AnchorVecEnv
 
         anchor = PPO.load(cfg.init_from, device="cpu").policy
-        venv = AnchorVecEnv(venv, anchor, cfg.anchor_weight)
+        venv = AnchorVecEnv(venv, anchor, cfg.anchor_weights())
     if cfg.normalize_obs:
         venv = VecNormalize(venv, norm_obs=True, norm_reward=False)
 

@@ -52,15 +52,51 @@ def test_penalty_is_weight_times_deviation_from_the_anchor_on_the_acted_observat
     assert ends == 6  # 20 steps of 7-step episodes in 3 envs: two ends each
 
 
+def test_a_weight_per_sub_env_penalises_each_sub_env_by_its_own():
+    """Weights (0, 2.5, 1) on three sub-envs: each reward drops by its own weight times its
+    deviation; the unweighted sub-env's reward is the plain env's."""
+    plain, wrapped = NativeVecEnv(ENV_ID, 3, {}), NativeVecEnv(ENV_ID, 3, {})
+    weights = np.array([0.0, 2.5, 1.0])
+    anchored = AnchorVecEnv(wrapped, LinearAnchor(), list(weights))
+    plain.seed(3)
+    anchored.seed(3)
+    obs, _ = plain.reset(), anchored.reset()
+    rng = np.random.default_rng(1)
+    for _ in range(5):
+        actions = rng.uniform(-1.0, 1.0, (3, 1)).astype(np.float32)
+        deviation = np.abs(actions[:, 0] - np.clip(obs[:, 0] - 0.3, -1, 1))
+        plain.step_async(actions)
+        anchored.step_async(actions)
+        obs, r_p, _, _ = plain.step_wait()
+        _, r_a, _, _ = anchored.step_wait()
+        np.testing.assert_allclose(r_p - r_a, weights * deviation, rtol=1e-6, atol=1e-6)
+        assert r_p[0] == r_a[0]
+        assert np.all(deviation[1:] > 0.0)  # the test would see a missing penalty
+
+
 def test_bad_weight_and_config_are_errors(tmp_path):
     with pytest.raises(ValueError, match="weight"):
         AnchorVecEnv(NativeVecEnv(ENV_ID, 1, {}), LinearAnchor(), -1.0)
+    with pytest.raises(ValueError, match=r"one per sub-env \(2\)"):
+        AnchorVecEnv(NativeVecEnv(ENV_ID, 2, {}), LinearAnchor(), [1.0, 2.0, 3.0])
+    with pytest.raises(ValueError, match="finite numbers >= 0"):
+        AnchorVecEnv(NativeVecEnv(ENV_ID, 2, {}), LinearAnchor(), [1.0, float("nan")])
     from tests.agents.test_train import _method
 
     with pytest.raises(UserError, match="anchor_weight.*init_from"):
         _method(tmp_path, "x", anchor_weight=1.0)
     with pytest.raises(UserError, match="anchor_weight"):
         _method(tmp_path, "x", anchor_weight=-0.5)
+    groups = [{"n_envs": 1, "anchor_weight": 2.0}, {"n_envs": 1}]
+    with pytest.raises(UserError, match=r"anchor_weight=\[2.0, 0.0\].*needs init_from"):
+        _method(tmp_path, "x", env_groups=groups)  # a group's anchor needs a start too
+    with pytest.raises(UserError, match=r"env_groups\[1\].anchor_weight"):
+        _method(tmp_path, "x", env_groups=[{"n_envs": 1}, {"n_envs": 1, "anchor_weight": -1}])
+    start = str(tmp_path / "start.zip")
+    open(start, "wb").close()  # init_from is checked to be a file, not loaded, here
+    cfg = _method(tmp_path, "x", init_from=start, anchor_weight=4.0, env_groups=groups)
+    assert cfg.anchor_weights() == [2.0, 4.0]  # a group's weight replaces the top-level one
+    assert _method(tmp_path, "x", init_from=start, anchor_weight=4.0).anchor_weights() == [4.0] * 2
 
 
 @pytest.mark.slow
