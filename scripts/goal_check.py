@@ -11,7 +11,9 @@ controller (every policy not named ``agent:``/``table:``), over the family × pl
 how many cells the agent is significantly better on both metrics (both paired 95 % intervals
 below zero, the suite's ``better_on_both``), and how many it is significantly worse on error or
 on openings (the interval above zero); then the goal's own count: the cells where it is
-significantly better on both than every controller at once, per family. Then the agent's
+significantly better on both than every controller at once, per family, and the cells where
+it is better on both than every one in the mean paired difference alone (not significant:
+what more seeds could decide). Then the agent's
 mean error / openings per minute per family next to the best controller value of each metric
 in that family.
 
@@ -41,14 +43,22 @@ def _read(path: Path) -> list[dict]:
         return list(csv.DictReader(fh))
 
 
-def goal_cells(paired: list[dict], agent: str, controllers: list[str]) -> dict:
+def goal_cells(
+    paired: list[dict], agent: str, controllers: list[str], significant: bool = True
+) -> dict:
     """{family: {plant set: True if ``agent`` is significantly better on both metrics than
     every controller of ``controllers`` in that cell}}; a cell missing a controller's pairing
-    is False."""
+    is False. ``significant=False``: better on both in the mean paired difference alone (the
+    point estimate, whatever its 95 % interval), the count that more seeds could turn into
+    the goal's."""
     cells: dict = collections.defaultdict(dict)
     for r in paired:
         if r["candidate"] == agent and r["baseline"] in controllers:
-            cells[(r["reference"], r["plant_set"])][r["baseline"]] = r["better_on_both"] == "True"
+            if significant:
+                ok = r["better_on_both"] == "True"
+            else:
+                ok = float(r[f"{ERROR}_diff"]) < 0.0 and float(r[f"{OPENINGS}_diff"]) < 0.0
+            cells[(r["reference"], r["plant_set"])][r["baseline"]] = ok
     out: dict = collections.defaultdict(dict)
     for (family, plant_set), by in cells.items():
         out[family][plant_set] = len(by) == len(controllers) and all(by.values())
@@ -109,6 +119,10 @@ def main() -> None:
         n_cells = sum(len(v) for v in at_once.values())
         per = ", ".join(f"{f} {sum(v.values())}/{len(v)}" for f, v in at_once.items())
         print(f"\nbetter on both than every controller at once: {n_ok} of {n_cells} cells ({per})")
+        in_mean = goal_cells(paired, agent, controllers, significant=False)
+        n_mean = sum(sum(v.values()) for v in in_mean.values())
+        per = ", ".join(f"{f} {sum(v.values())}/{len(v)}" for f, v in in_mean.items())
+        print(f"the same in the mean paired difference only: {n_mean} of {n_cells} cells ({per})")
         fam: dict = collections.defaultdict(lambda: collections.defaultdict(list))
         for r in rows:
             fam[r["reference"]][r["policy"]].append(

@@ -147,6 +147,26 @@ def test_goal_check_counts_a_cell_only_when_every_controller_is_beaten() -> None
     assert goal_check.goal_cells(paired, "agent:a", ["pid"])["sine"]["harsh"] is True
 
 
+def test_goal_check_counts_cells_better_in_the_mean_apart_from_significance() -> None:
+    """significant=False counts a cell when every paired mean difference is below zero on both
+    metrics, whether or not its interval excludes zero; a zero or positive one fails it."""
+    goal_check = _script("goal_check")
+
+    def row(plant_set, baseline, d_err, d_open, both=False):
+        return {"candidate": "agent:a", "baseline": baseline, "reference": "sine",
+                "plant_set": plant_set, "better_on_both": str(both),
+                "mean_abs_error_pct_diff": str(d_err),
+                "openings_per_min_diff": str(d_open)}  # fmt: skip
+
+    paired = [row("nominal", "pid", -0.1, -5.0), row("nominal", "fuzzy_i", -0.01, -1.0)]
+    paired += [row("harsh", "pid", -0.1, -5.0, True), row("harsh", "fuzzy_i", -0.1, 0.0)]
+    got = goal_check.goal_cells(paired, "agent:a", ["pid", "fuzzy_i"], significant=False)
+    assert got == {"sine": {"nominal": True, "harsh": False}}
+    assert goal_check.goal_cells(paired, "agent:a", ["pid", "fuzzy_i"]) == {
+        "sine": {"nominal": False, "harsh": False}
+    }
+
+
 def test_pulse_stats_counts_pulses_flips_and_hold_openings() -> None:
     """scripts/pulse_stats.py on hand-made traces of one episode: a step of the reference at
     period 10 (periods 0-4 and 10-14 are not holds: fewer than 5 unchanged periods before
