@@ -13,9 +13,8 @@ below zero, the suite's ``better_on_both``), and how many it is significantly wo
 on openings (the interval above zero); then the goal's own count: the cells where it is
 significantly better on both than every controller at once, per family, and the cells where
 it is better on both than every one in the mean paired difference alone (not significant:
-what more seeds could decide). Then the agent's
-mean error / openings per minute per family next to the best controller value of each metric
-in that family.
+what more seeds could decide). Then the agent's mean error / openings per minute per family
+next to the best controller value of each metric in that family.
 
 ``--add FOLDER`` joins another suite folder's rows (the same seeds, e.g. the oracle's own
 TEST run); a checked policy with no rows in ``paired.csv`` (any policy, e.g. the oracle; a
@@ -63,6 +62,14 @@ def goal_cells(
     for (family, plant_set), by in cells.items():
         out[family][plant_set] = len(by) == len(controllers) and all(by.values())
     return dict(out)
+
+
+def _count(cells: dict) -> str:
+    """'N of M cells (family n/m, ...)' for a :func:`goal_cells` result."""
+    n_ok = sum(sum(v.values()) for v in cells.values())
+    n_cells = sum(len(v) for v in cells.values())
+    per = ", ".join(f"{f} {sum(v.values())}/{len(v)}" for f, v in cells.items())
+    return f"{n_ok} of {n_cells} cells ({per})"
 
 
 def main() -> None:
@@ -114,15 +121,12 @@ def main() -> None:
             we = sum(worse(r, "mean_abs_error_pct") for r in mine)
             wo = sum(worse(r, "openings_per_min") for r in mine)
             print(f"| {c} | {len(mine)} | {both} | {we} | {wo} |")
-        at_once = goal_cells(paired, agent, controllers)
-        n_ok = sum(sum(v.values()) for v in at_once.values())
-        n_cells = sum(len(v) for v in at_once.values())
-        per = ", ".join(f"{f} {sum(v.values())}/{len(v)}" for f, v in at_once.items())
-        print(f"\nbetter on both than every controller at once: {n_ok} of {n_cells} cells ({per})")
-        in_mean = goal_cells(paired, agent, controllers, significant=False)
-        n_mean = sum(sum(v.values()) for v in in_mean.values())
-        per = ", ".join(f"{f} {sum(v.values())}/{len(v)}" for f, v in in_mean.items())
-        print(f"the same in the mean paired difference only: {n_mean} of {n_cells} cells ({per})")
+        print()
+        for significant, label in (
+            (True, "better on both than every controller at once"),
+            (False, "the same in the mean paired difference only"),
+        ):
+            print(f"{label}: {_count(goal_cells(paired, agent, controllers, significant))}")
         fam: dict = collections.defaultdict(lambda: collections.defaultdict(list))
         for r in rows:
             fam[r["reference"]][r["policy"]].append(
