@@ -9,7 +9,8 @@ Every combination of the ``--grid`` values and the ``--seeds`` is one trial: the
 those overrides, trained by :func:`agents.train.train` (the same code path as
 ``python -m agents.train``), named ``<name>__<key>=<value>..._s<seed>`` and written under the
 config's ``out_dir`` (``runs/``). A grid key is a top-level :class:`~agents.train.TrainConfig`
-field or ``env_kwargs.<option>`` / ``algo_kwargs.<option>``; ``opening_weight`` sets
+field or a dotted path into one (``env_kwargs.<option>``, ``algo_kwargs.<option>``,
+``env_groups.<j>.env_kwargs.<option>`` for env group j); ``opening_weight`` sets
 ``env_kwargs.opening_weight`` and ``eval_env_kwargs.opening_weight`` (each value is one point of
 the error-against-openings Pareto curve). Without ``--ray`` the trials run one after the other
 in this process; with ``--ray`` each trial is a Ray Tune trial on a local instance, with
@@ -46,18 +47,47 @@ def parse_grid(items: list[str]) -> dict[str, list[Any]]:
 
 
 def apply_override(data: dict[str, Any], key: str, value: Any) -> None:
-    """Set ``key`` (``field``, ``field.option`` or a :data:`SHORTHANDS` key) in a mapping."""
+    """Set ``key`` in a mapping: a :data:`SHORTHANDS` key or a dotted path of mapping keys
+    and list indices (``field``, ``field.option``, ``env_groups.1.env_kwargs.opening_weight``:
+    the second env group's option). The mappings and lists on the path are copied, never
+    changed in place; a path through a missing list item or a non-container is an error
+    naming the key."""
     if key in SHORTHANDS:
         for target in SHORTHANDS[key]:
             apply_override(data, target, value)
         return
     head, _, tail = key.partition(".")
-    if tail:
-        sub = dict(data.get(head) or {})
-        sub[tail] = value
-        data[head] = sub
-    else:
+    if not tail:
         data[head] = value
+        return
+    data[head] = _override_in(data.get(head), tail, value, key)
+
+
+def _override_in(node: Any, path: str, value: Any, key: str) -> Any:
+    """A copy of ``node`` (a mapping, a list or None) with ``path`` set to ``value``."""
+    head, _, tail = path.partition(".")
+    if isinstance(node, list):
+        if not head.isdigit() or int(head) >= len(node):
+            raise ValueError(
+                f"--grid key {key!r}: {head!r} is not an index of a list of {len(node)}"
+            )
+        out: Any = list(node)
+        i: Any = int(head)
+        child = out[i]
+    elif node is None or isinstance(node, dict):
+        out, i = dict(node or {}), head
+        child = out.get(i)
+    else:
+        raise ValueError(f"--grid key {key!r}: {head!r} is inside a {type(node).__name__}")
+    out[i] = _override_in(child, tail, value, key) if tail else value
+    return out
+
+
+def _tag(key: str) -> str:
+    """A grid key's name in a run name: its last part, after ``g<j>_`` for env group j's."""
+    parts = key.split(".")
+    group = f"g{parts[1]}_" if parts[0] == "env_groups" and len(parts) > 2 else ""
+    return group + parts[-1]
 
 
 def trial_configs(
@@ -69,7 +99,7 @@ def trial_configs(
     for values in itertools.product(*(grid[k] for k in keys)):
         for seed in seeds:
             data = json.loads(json.dumps(base))  # a deep copy of plain data
-            tag = "_".join(f"{k.rpartition('.')[2]}={v}" for k, v in zip(keys, values, strict=True))
+            tag = "_".join(f"{_tag(k)}={v}" for k, v in zip(keys, values, strict=True))
             for k, v in zip(keys, values, strict=True):
                 apply_override(data, k, v)
             data["seed"] = seed

@@ -13,7 +13,8 @@ below zero, the suite's ``better_on_both``), and how many it is significantly wo
 on openings (the interval above zero); then the goal's own count: the cells where it is
 significantly better on both than every controller at once, per family, and the cells where
 it is better on both than every one in the mean paired difference alone (not significant:
-what more seeds could decide). Then the agent's mean error / openings per minute per family
+what more seeds could decide); then the same per family, all its plant sets pooled
+(:func:`goal_families`). Then the agent's mean error / openings per minute per family
 next to the best controller value of each metric in that family.
 
 ``--add FOLDER`` joins another suite folder's rows (the same seeds, e.g. the oracle's own
@@ -35,6 +36,7 @@ import numpy as np
 
 from pneumo_env.evaluation.scoreboard import ERROR, OPENINGS, paired_rows
 from pneumo_env.evaluation.scoreboard import LEARNED_PREFIXES as LEARNED
+from pneumo_env.evaluation.stats import paired_comparison
 
 
 def _read(path: Path) -> list[dict]:
@@ -62,6 +64,38 @@ def goal_cells(
     for (family, plant_set), by in cells.items():
         out[family][plant_set] = len(by) == len(controllers) and all(by.values())
     return dict(out)
+
+
+def goal_families(
+    rows: list[dict], agent: str, controllers: list[str], significant: bool = True
+) -> dict:
+    """{family: True if ``agent`` is better on both metrics than every controller of
+    ``controllers`` over the whole family}: each paired difference taken over all the family's
+    episodes at once (paired by plant set and seed; ``rows`` with numeric metrics), and
+    ``significant`` asks its 95 % interval to lie below zero, else only its mean. A family
+    where a controller shares no episode with the agent is False. The suite's cells split a
+    family by plant set; this is the same comparison over the family's 8 × 10 episodes, the
+    issue's "beats every controller on the test split" read per family."""
+    by: dict = collections.defaultdict(dict)
+    for r in rows:
+        by[(r["reference"], r["policy"])][(r["plant_set"], r["seed"])] = r
+    out = {}
+    for family in dict.fromkeys(r["reference"] for r in rows if r["policy"] == agent):
+        mine = by[(family, agent)]
+        ok = True
+        for c in controllers:
+            theirs = by.get((family, c), {})
+            keys = [k for k in mine if k in theirs]
+            if not keys:
+                ok = False
+                continue
+            for m in (ERROR, OPENINGS):
+                pc = paired_comparison(
+                    {k: mine[k][m] for k in keys}, {k: theirs[k][m] for k in keys}
+                )
+                ok &= pc.difference.mean < 0.0 and (pc.significant or not significant)
+        out[family] = ok
+    return out
 
 
 def _count(cells: dict) -> str:
@@ -127,6 +161,14 @@ def main() -> None:
             (False, "the same in the mean paired difference only"),
         ):
             print(f"{label}: {_count(goal_cells(paired, agent, controllers, significant))}")
+        for significant, label in ((True, "significantly"), (False, "in the mean only")):
+            fams = goal_families(numeric, agent, controllers, significant)
+            ok = [f for f, v in fams.items() if v]
+            print(
+                f"families (all plant sets pooled) better on both than every controller, "
+                f"{label}: {len(ok)} of {len(fams)}; not: "
+                + (", ".join(f for f, v in fams.items() if not v) or "none")
+            )
         fam: dict = collections.defaultdict(lambda: collections.defaultdict(list))
         for r in rows:
             fam[r["reference"]][r["policy"]].append(

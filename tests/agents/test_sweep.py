@@ -45,6 +45,27 @@ def test_grid_and_trial_names() -> None:
         parse_grid(["opening_weight"])
 
 
+def test_a_grid_key_reaches_into_one_env_group() -> None:
+    """env_groups.<j>.env_kwargs.<option> sets that group's option only, copies (the base
+    config is unchanged), names the run g<j>_<option>; a bad index or a path through a
+    scalar is an error naming the key."""
+    base = {"name": "x", "env_groups": [
+        {"n_envs": 4, "env_kwargs": {"history": 2}},
+        {"n_envs": 4, "env_kwargs": {"opening_weight": 2.0}},
+    ]}  # fmt: skip
+    trials = trial_configs(base, parse_grid(["env_groups.1.env_kwargs.opening_weight=3,4"]), [7])
+    assert [t["name"] for t in trials] == ["x__g1_opening_weight=3_s7", "x__g1_opening_weight=4_s7"]
+    assert trials[1]["env_groups"] == [
+        {"n_envs": 4, "env_kwargs": {"history": 2}},
+        {"n_envs": 4, "env_kwargs": {"opening_weight": 4}},
+    ]
+    assert base["env_groups"][1]["env_kwargs"] == {"opening_weight": 2.0}
+    with pytest.raises(ValueError, match=r"env_groups\.2\.n_envs.*not an index of a list of 2"):
+        trial_configs(base, parse_grid(["env_groups.2.n_envs=3"]), [7])
+    with pytest.raises(ValueError, match=r"'name\.x'.*inside a str"):
+        trial_configs(base, parse_grid(["name.x=3"]), [7])
+
+
 @pytest.mark.slow
 def test_trial_paths_are_made_absolute_for_ray(tmp_path, monkeypatch) -> None:
     """A Ray trial runs in a folder of its own: out_dir and init_from must not be relative."""

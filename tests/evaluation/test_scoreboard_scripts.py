@@ -167,6 +167,42 @@ def test_goal_check_counts_cells_better_in_the_mean_apart_from_significance() ->
     }
 
 
+def test_goal_families_pools_a_family_over_its_plant_sets() -> None:
+    """goal_families pairs the agent with each controller over all of a family's episodes
+    (plant set, seed): in `sine` the agent is 0.1 below PID's error and 5 below its openings
+    on every episode of two plant sets (significant on 6 pairs; the cells split alone would
+    hold 3 pairs each); in `chirp` one metric's mean difference is +0.5 openings over the
+    family though one plant set's is -1, so the family fails; a controller without the
+    family's episodes fails it too."""
+    goal_check = _script("goal_check")
+    rng = np.random.default_rng(3)
+
+    def row(policy, family, plant_set, seed, err, opn):
+        return {"policy": policy, "reference": family, "plant_set": plant_set, "seed": seed,
+                "mean_abs_error_pct": err, "openings_per_min": opn}  # fmt: skip
+
+    rows = []
+    for family, d_open in (("sine", {"a": -5.0, "b": -5.0}), ("chirp", {"a": -1.0, "b": 2.0})):
+        for plant_set in ("a", "b"):
+            for seed in range(3):
+                e, o = 1.0 + rng.random(), 600.0 + 50 * rng.random()
+                rows += [row("pid", family, plant_set, seed, e, o)]
+                rows += [row("agent:x", family, plant_set, seed, e - 0.1,
+                             o + d_open[plant_set] + 0.01 * seed)]  # fmt: skip
+    assert goal_check.goal_families(rows, "agent:x", ["pid"]) == {"sine": True, "chirp": False}
+    assert goal_check.goal_families(rows, "agent:x", ["pid"], significant=False) == {
+        "sine": True, "chirp": False
+    }  # fmt: skip
+    assert goal_check.goal_families(rows, "agent:x", ["pid", "fuzzy_i"]) == {
+        "sine": False, "chirp": False
+    }  # fmt: skip
+    # a mean below zero whose interval is not: five pairs -5 openings, one +15 (mean -1.7)
+    noisy = [dict(r) for r in rows if r["reference"] == "sine"]
+    noisy[1]["openings_per_min"] += 20.0  # the agent's row of (a, 0)
+    assert goal_check.goal_families(noisy, "agent:x", ["pid"]) == {"sine": False}
+    assert goal_check.goal_families(noisy, "agent:x", ["pid"], significant=False) == {"sine": True}
+
+
 def test_pulse_stats_counts_pulses_flips_and_hold_openings() -> None:
     """scripts/pulse_stats.py on hand-made traces of one episode: a step of the reference at
     period 10 (periods 0-4 and 10-14 are not holds: fewer than 5 unchanged periods before
