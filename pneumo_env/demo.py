@@ -176,10 +176,10 @@ COMPARISON_POLICIES = (
 
 
 DEMO_AGENTS = (
-    "v1_dagger_anchor_ppo", "v1_dagger_h16_ppo", "v1_dagger_fine_ppo", "v1_dagger_feat300_ppo",
-    "v1_dagger_feat_ppo", "v1_dagger_ppo", "v1_dagger_ppo_w1", "v1_dagger_ppo_mix",
-    "v1_dagger_l1_ppo", "v1_residual_pid", "v1_residual_fuzzy", "v1_ppo_scratch",
-    "v1_sac_scratch",
+    "v1_dagger_polish_ppo", "v1_dagger_anchor_ppo", "v1_dagger_h16_ppo", "v1_dagger_fine_ppo",
+    "v1_dagger_feat300_ppo", "v1_dagger_feat_ppo", "v1_dagger_ppo", "v1_dagger_ppo_w1",
+    "v1_dagger_ppo_mix", "v1_dagger_l1_ppo", "v1_residual_pid", "v1_residual_fuzzy",
+    "v1_ppo_scratch", "v1_sac_scratch",
 )  # fmt: skip
 """The shipped agents the demo compares (``agents/shipped/<name>/``, package data): DAgger
 from the lookahead oracle fine-tuned by PPO (opening weight 0.5 and 1, and 0.5 trained on a
@@ -188,7 +188,8 @@ mixture; the same with magnified-error inputs, agents/features.py, gains 100 and
 the gain-300 student of the fine-band oracle, fine-tuned exploring with a smaller noise;
 and the same from a 256x256 student with 16 past periods; and PPO from the 256x256 student
 of the ramp-planning oracle, anchored to that student, with openings priced 8x on the moving
-references),
+references; and that agent polished: PPO from it at a fifth of the learning rate, anchored to
+itself, harder on the holding references, with openings priced 16x on the moving ones),
 residual PPO on PID and on fuzzy-I, PPO and SAC from scratch, all trained on plant v1 and
 the suite's TRAIN split (docs/agents.md). A missing one is an error.
 ``python scripts/ship_agents.py`` rebuilds them from ``runs/``."""

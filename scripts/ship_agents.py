@@ -48,6 +48,10 @@ SOURCES = {
     "v1_dagger_anchor_ppo": (
         "runs/v1_dagger_h16_l1_feat300_ramp_big_ppo_kl_mix_std_anchor_fw8__opening_weight=0.25_s100"
     ),
+    "v1_dagger_polish_ppo": (
+        "runs/v1_dagger_anchor_ppo_polish__learning_rate=2e-05_anchor_weight=16"
+        "_g1_opening_weight=4_g0_anchor_weight=64_s100"
+    ),
 }
 """The run folder each demo agent ships from (the opening-weight sweep's trials keep their
 names in runs/; chosen on validation seeds, docs/agents.md)."""

@@ -1,8 +1,16 @@
 # Polish of the front point v1_dagger_anchor_ppo (runs/..._anchor_fw8__opening_weight=0.25_s100,
 # the recipe v1_dagger_h16_l1_feat300_ramp_big_ppo_kl_mix_std_anchor_fw8.yaml): PPO from that
-# agent, anchored to it (anchor_weight 4: a0 is now the agent itself, not the ramp student),
-# 750k more steps, with the opening on the moving families priced above the recipe's 2.0
-# (swept: --grid env_groups.1.env_kwargs.opening_weight=3,4).
+# agent, anchored to it (a0 is now the agent itself, not the ramp student), 750k more steps,
+# with the opening on the moving families priced above the recipe's 2.0. The defaults below
+# are the first try (lr 1e-4, beta 4, price 3); the shipped v1_dagger_polish_ppo is
+#   python -m agents.sweep --config configs/agents/v1_dagger_anchor_ppo_polish.yaml \
+#     --grid algo_kwargs.learning_rate=0.00002 anchor_weight=16 \
+#     env_groups.1.env_kwargs.opening_weight=4 env_groups.0.anchor_weight=64 --seeds 100 --ray
+# (a fifth of the learning rate, beta 16, 64 on the holding families' envs, price 4.0), chosen
+# from eight such runs on the family validation set docs/validation_families (seeds 9000-9004,
+# all eight plant sets, 60 s per family): the only one better on both metrics than every
+# controller in all eight family means there (docs/agents.md, "The goal per family, and
+# polishing the front point").
 # Why, on validation (seeds 9000-9002, nominal/default/harsh; docs/validation_rff for the
 # controllers, docs/validation_features/feat300_ramp_h16_big_ppo_std_anchor_fw for the agent):
 # in the family means it is better on both metrics than every controller except PID on the
