@@ -1,5 +1,6 @@
 """scripts/rebuild_scoreboard.py (rebuild and merge a suite folder from its rows),
-scripts/dead_band.py (static samples of a reference) and scripts/pulse_stats.py (pulses)."""
+scripts/dead_band.py (static samples of a reference), scripts/pulse_stats.py (pulses) and
+scripts/tracking_bias.py (lead and lag by the reference's motion)."""
 
 from __future__ import annotations
 
@@ -238,3 +239,41 @@ def test_pulse_stats_dead_zone_zeroes_small_actions() -> None:
     action, _ = dz.predict(np.zeros((4, 3)))
     np.testing.assert_array_equal(action[:, 0], np.float32([0.0, 0.0, 0.25, -0.9]))
     assert dz.env_kwargs == {"history": 2}
+
+
+def test_tracking_bias_signs_a_lead_and_a_lag_by_the_reference_motion() -> None:
+    motion_split = _script("tracking_bias").motion_split
+    # A ramp up then down (0.01 per period) with a hold between: the piston is 0.002 ahead
+    # while rising, 0.003 behind (above the reference) while falling, 0.001 above when holding.
+    up = np.linspace(0.0, 0.1, 11)
+    r = np.concatenate([up, [0.1] * 5, up[::-1][1:]])
+    x = r.copy()
+    x[1:11] += 0.002
+    x[11:16] += 0.001
+    x[16:] += 0.003
+    split = motion_split(r, x)
+    assert split["rise"][0] == pytest.approx(10 / r.size)
+    assert split["rise"][1:] == pytest.approx((0.2, 0.2))
+    assert split["fall"][1:] == pytest.approx((0.3, -0.3))  # behind the falling reference
+    # the hold: sample 0 (no change) and the five held samples, one of which (11) is 0.001 up
+    hold_share, hold_abs, hold_signed = split["hold"]
+    assert hold_share == pytest.approx(6 / r.size)
+    assert hold_abs == pytest.approx(hold_signed) == pytest.approx(0.1 * 5 / 6)
+    assert sum(v[0] for v in split.values()) == pytest.approx(1.0)
+    with pytest.raises(ValueError, match="shape"):
+        motion_split(r, x[:-1])
+
+
+def test_tracking_bias_cli_prints_a_line_per_policy_and_plant_set(capsys) -> None:
+    tracking_bias = _script("tracking_bias")
+    argv = ["--policies", "pid", "fuzzy_i", "--reference", "sine", "--plants", "nominal",
+            "default", "--seeds", "9000", "--steps", "200"]  # fmt: skip
+    assert tracking_bias.main(argv) == 0
+    lines = [ln for ln in capsys.readouterr().out.splitlines() if ln.startswith("| pid |")
+             or ln.startswith("| fuzzy_i |")]  # fmt: skip
+    assert len(lines) == 4
+    for ln in lines:
+        shares = [float(c.split(",")[0]) for c in ln.strip("|").split("|")[3:]]
+        assert sum(shares) == pytest.approx(1.0, abs=0.011)  # printed to 2 decimals
+    with pytest.raises(SystemExit):
+        tracking_bias.main(["--policies", "pid", "--steps", "1"])
