@@ -4,7 +4,7 @@
 # holding families' envs, the opening on the moving families priced 4.0), 750k more steps,
 # but with one eighth of the training episodes from each of the suite's eight plant sets
 # (TRAIN seeds; the first polish saw only "default" and "harsh").
-# Why (docs/agents.md, "A second polish on all eight plant sets"): on TEST the shipped polish
+# Why (docs/agents.md, "A second polish, on all eight plant sets"): on TEST the shipped polish
 # has more error than the resistance feedforward in most cells of the plant sets it was not
 # trained on (nominal, spread, low_supply, cold_coils: +0.0 to +0.15 % of stroke) and much
 # less on the two it was (default, harsh). An agent trained from scratch on all eight sets

@@ -255,7 +255,7 @@ def test_tracking_bias_signs_a_lead_and_a_lag_by_the_reference_motion() -> None:
     assert split["rise"][0] == pytest.approx(10 / r.size)
     assert split["rise"][1:] == pytest.approx((0.2, 0.2))
     assert split["fall"][1:] == pytest.approx((0.3, -0.3))  # behind the falling reference
-    # the hold: sample 0 (no change) and the five held samples, one of which (11) is 0.001 up
+    # the hold: sample 0 (no change, no error) and the five held samples, each 0.001 up
     hold_share, hold_abs, hold_signed = split["hold"]
     assert hold_share == pytest.approx(6 / r.size)
     assert hold_abs == pytest.approx(hold_signed) == pytest.approx(0.1 * 5 / 6)
