@@ -36,6 +36,7 @@ POLICY_ENV_KWARGS = (
     "privileged",
     "reference_history",
     "include_supply_pressure",
+    "identification_window",
 )
 """Env options a trained policy needs (what it observes and how it acts). The rest of its
 training env (reference, episode length, randomisation, reward) belongs to the scenario."""

@@ -524,6 +524,12 @@ KWARGS = [
     ({"history": 2.0}, TypeError, "history=2.0 must be an int"),
     ({"history": "4"}, TypeError, "history='4' must be an int"),
     ({"history": -1}, ValueError, r"history=-1 is outside the allowed range \[0, 1000\]"),
+    (
+        {"identification_window": -1},
+        ValueError,
+        r"identification_window=-1 is outside .*\[0, 30000\]",
+    ),
+    ({"identification_window": 2.5}, TypeError, "identification_window=2.5 must be an int"),
     ({"history": 10**6}, ValueError, r"outside the allowed range \[0, 1000\]"),
     ({"episode_steps": 0}, ValueError, "episode_steps=0 is outside"),
     ({"episode_steps": 10**9}, ValueError, r"episode_steps=1000000000 is outside .*4320000"),

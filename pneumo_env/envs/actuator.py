@@ -85,10 +85,16 @@ class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
     |                    | [plunger stroke], supply and exhaust current [V/R_0]|       |      |
     | reference_history  | references of steps t−1 … t−reference_history       | 0     | 1    |
     | 1 (option)         | (P_sup − P_atm) / nominal (P_sup − P_atm)           | 0     | 2    |
+    | 5 (option)         | identification: supply, exhaust gain [stroke/period | -2    | 2    |
+    |                    | per duty]; supply, exhaust share of steps driven    | 0     | 1    |
+    |                    | mean error reference − measured position            | -1.25 | 1.25 |
 
     The coil-resistance pair comes with ``include_coil_resistance=True``; the 7 privileged
     entries with ``privileged=True``; the supply-pressure reading (exact, once per episode;
-    not a thesis input, a tank-pressure sensor's) with ``include_supply_pressure=True``.
+    not a thesis input, a tank-pressure sensor's) with ``include_supply_pressure=True``;
+    the 5 identification entries (a filter over ~W steps of the ECU's own duties, readings
+    and set-points, :func:`~pneumo_env.envs.kernels.update_identification`) with
+    ``identification_window=W``.
     Privileged bounds: pressure [-0.5, 1.5], position [-0.1, 1.1], velocity [-1, 1], lifts
     [-0.5, 1.5], currents [-1, 2]. Privileged entries are meant for an asymmetric
     actor-critic's critic. The coil resistance is measured once per episode, as the ECU
@@ -144,7 +150,7 @@ class PneumoActuatorEnv(gym.Env[np.ndarray, np.ndarray]):
     * ``action_mode``: ``"signed"`` or ``"two_channel"``.
     * ``sensor_noise_std``, ``quantization_step``: position sensor [fraction of stroke] (0).
     * ``include_coil_resistance``, ``history``, ``privileged``, ``reference_history``,
-      ``include_supply_pressure``: observation options.
+      ``include_supply_pressure``, ``identification_window``: observation options.
     * ``error_weight``, ``opening_weight``, ``duty_weight``, ``squared_error``: reward.
     * ``render_mode``: ``None``, ``"rgb_array"`` or ``"human"``.
 

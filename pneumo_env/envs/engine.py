@@ -63,6 +63,7 @@ class EpisodeEngine:
             o.privileged,
             o.reference_history,
             o.include_supply_pressure,
+            o.identification_window > 0,
         )
         low, high = self.layout.bounds(self.action_space.low, self.action_space.high)
         self.observation_space = spaces.Box(low, high, dtype=np.float32)
@@ -80,6 +81,8 @@ class EpisodeEngine:
         cfg[K.C_SQUARED] = 1.0 if w.squared_error else 0.0
         cfg[K.C_SIGNED] = 1.0 if o.action_mode == "signed" else 0.0
         cfg[K.C_PRIVILEGED : K.C_PRIVILEGED + 8] = privileged_constants(self.base_params)
+        if o.identification_window > 0:
+            cfg[K.C_IDENT_DECAY] = 1.0 - 1.0 / o.identification_window
         starts = K.N_CFG_FIXED + np.array([0, d, 2 * d, 2 * d + a])
         for start, values in zip(starts, (low, high, act_low, act_high), strict=True):
             cfg[start : start + values.size] = values
@@ -164,6 +167,7 @@ class EpisodeEngine:
             b.supply_pressure_pa - b.atmospheric_pressure_pa
         )
         self.episode_params[i] = episode_summary(params, self.noise_std[i], verdict)
+        self._ep[i, K.EP_IDENT : K.EP_IDENT + 7] = 0.0  # the identification filter restarts
         self.k[i] = 0
         z = rng.standard_normal() if self.noise_std[i] > 0.0 else 0.0
         self.measured[i] = K.measure(

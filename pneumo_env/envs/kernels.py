@@ -35,7 +35,8 @@ EP_REWARD = 4  # the reward of the latest step
 EP_TERMS = 5  # 3 columns: the reward's cost terms (pneumo_env.reward.REWARD_TERMS)
 EP_DUTY = 8  # 2 columns: supply, exhaust duty applied in the latest step
 EP_SUPPLY = 10  # (P_sup − P_atm) / (P_sup,0 − P_atm) of the episode's plant
-N_EP = 11
+EP_IDENT = 11  # 7 columns: the identification filter's averages, slots F_* below
+N_EP = 18
 
 # ints columns
 I_STEP = 0  # steps taken in this episode
@@ -51,7 +52,8 @@ C_W_DUTY = 4
 C_SQUARED = 5  # 1: charge e² instead of |e|
 C_SIGNED = 6  # 1: signed action (6.1)-(6.2), 0: two-channel
 C_PRIVILEGED = 7  # 8 slots: observation.privileged_constants
-N_CFG_FIXED = 15
+C_IDENT_DECAY = 15  # forgetting factor λ = 1 − 1/identification_window of the filter
+N_CFG_FIXED = 16
 
 # off slots: ObservationLayout.offsets() ...
 O_ACTION_DIM = 0
@@ -67,12 +69,23 @@ O_N_REF_HISTORY = 9
 O_SIZE = 10
 O_SUPPLY = 11
 O_HAS_SUPPLY = 12
+O_IDENT = 13
+O_HAS_IDENT = 14
 # ... then where the bound vectors start in cfg
-O_OBS_LOW = 13
-O_OBS_HIGH = 14
-O_ACT_LOW = 15
-O_ACT_HIGH = 16
-N_OFF = 17
+O_OBS_LOW = 15
+O_OBS_HIGH = 16
+O_ACT_LOW = 17
+O_ACT_HIGH = 18
+N_OFF = 19
+
+# identification-filter slots, relative to EP_IDENT: exponentially weighted averages
+# (weight 1 − λ on the newest step) of what the ECU sees, see ``update_identification``
+F_DX_SUP, F_D2_SUP, F_DX_EXH, F_D2_EXH, F_ON_SUP, F_ON_EXH, F_ERROR = range(7)
+IDENT_FREE = (0.02, 0.98)
+"""[stroke] readings between which a step counts in the gains (outside: at an end stop)."""
+IDENT_EPS = 1e-4
+"""[duty²] regulariser of the least-squares gains: a gain is shrunk toward 0 until the
+averaged squared duty of its valve is well above it (0 before the valve has been driven)."""
 
 # privileged-constant slots (observation.privileged_constants), relative to C_PRIVILEGED
 _P_ATM, _P_SPAN, _STROKE, _PERIOD, _SUP_STROKE, _EXH_STROKE, _I_SUP, _I_EXH = range(8)
@@ -158,6 +171,14 @@ def write_observation(i, ys, refs, ep, ints, hist, cfg, off, obs):
         buf[off[O_REF_HISTORY] + j] = refs[i, min(max(k - 1 - j, 0), last)]
     if off[O_HAS_SUPPLY] == 1:
         buf[off[O_SUPPLY]] = ep[i, EP_SUPPLY]
+    if off[O_HAS_IDENT] == 1:
+        s = off[O_IDENT]
+        f = EP_IDENT
+        buf[s + 0] = ep[i, f + F_DX_SUP] / (ep[i, f + F_D2_SUP] + IDENT_EPS)
+        buf[s + 1] = ep[i, f + F_DX_EXH] / (ep[i, f + F_D2_EXH] + IDENT_EPS)
+        buf[s + 2] = ep[i, f + F_ON_SUP]
+        buf[s + 3] = ep[i, f + F_ON_EXH]
+        buf[s + 4] = ep[i, f + F_ERROR]
     lo = off[O_OBS_LOW]
     hi = off[O_OBS_HIGH]
     for j in range(d):
@@ -168,11 +189,42 @@ def write_observation(i, ys, refs, ep, ints, hist, cfg, off, obs):
 
 
 @njit(cache=True, error_model="numpy")
+def update_identification(i, before, dm, error, ep, cfg):
+    """One step of row ``i``'s identification filter (option ``identification_window``).
+
+    Not a thesis equation: a recursive least-squares fit with forgetting factor λ of the
+    per-valve gain k in Δm ≈ k·d (Δm the change of the measured position over the step
+    [stroke], d the duty that valve was given in it; for the exhaust −Δm), fitted on the
+    steps that start off the end stops (reading ``before`` inside :data:`IDENT_FREE`), plus
+    the share of steps each valve was driven and the mean measured error ``error`` [stroke].
+    Every input
+    is what the ECU has (its own duties, its position sensor, its set-point), so the filter
+    is realisable on it; it summarises ~1/(1 − λ) steps the position history does not reach,
+    the plant's fill and vent strength (supply pressure, valve spread, friction) and a
+    standing offset.
+    """
+    lam = cfg[C_IDENT_DECAY]
+    g = 1.0 - lam
+    f = EP_IDENT
+    ds = ep[i, EP_DUTY]
+    de = ep[i, EP_DUTY + 1]
+    if IDENT_FREE[0] < before < IDENT_FREE[1]:  # at an end stop a duty moves nothing
+        ep[i, f + F_DX_SUP] = lam * ep[i, f + F_DX_SUP] + g * dm * ds
+        ep[i, f + F_D2_SUP] = lam * ep[i, f + F_D2_SUP] + g * ds * ds
+        ep[i, f + F_DX_EXH] = lam * ep[i, f + F_DX_EXH] - g * dm * de
+        ep[i, f + F_D2_EXH] = lam * ep[i, f + F_D2_EXH] + g * de * de
+    ep[i, f + F_ON_SUP] = lam * ep[i, f + F_ON_SUP] + g * (1.0 if ds > 0.0 else 0.0)
+    ep[i, f + F_ON_EXH] = lam * ep[i, f + F_ON_EXH] + g * (1.0 if de > 0.0 else 0.0)
+    ep[i, f + F_ERROR] = lam * ep[i, f + F_ERROR] + g * error
+
+
+@njit(cache=True, error_model="numpy")
 def finish_row(i, ys, refs, clipped, z, ep, ints, hist, cfg, off, obs):
     """Everything of row ``i``'s step after the plant step.
 
     Advances the step counter, shifts the histories, measures the position (sensor noise
-    ``z[i]`` drawn by the caller from the episode's generator), computes the reward
+    ``z[i]`` drawn by the caller from the episode's generator), updates the identification
+    filter if it is observed (:func:`update_identification`), computes the reward
     ``−(w_err·|e| + w_open·openings + w_duty·|u|)`` of :mod:`pneumo_env.reward` with the true
     error ``e = reference − position`` after the step, and writes the observation.
     """
@@ -191,8 +243,13 @@ def finish_row(i, ys, refs, clipped, z, ep, ints, hist, cfg, off, obs):
     for m in range(a):
         hist[i, m] = clipped[i, m]
     position = ys[i, L.X_CYL] / cfg[C_STROKE]
+    before = ep[i, EP_MEASURED]
     ep[i, EP_MEASURED] = measure(position, ep[i, EP_NOISE_STD], z[i], cfg[C_QUANTIZATION])
-    error = refs[i, min(ints[i, I_STEP], refs.shape[1] - 1)] - position
+    reference = refs[i, min(ints[i, I_STEP], refs.shape[1] - 1)]
+    error = reference - position
+    if off[O_HAS_IDENT] == 1:
+        measured = ep[i, EP_MEASURED]
+        update_identification(i, before, measured - before, reference - measured, ep, cfg)
     e = error * error if cfg[C_SQUARED] > 0.5 else abs(error)
     t0 = cfg[C_W_ERROR] * e
     t1 = cfg[C_W_OPENING] * (ints[i, I_OPENINGS] + ints[i, I_OPENINGS + 1])

@@ -18,11 +18,18 @@ slice                      size                    entry
 ``privileged``             7 (option)              true plant states (see below)
 ``reference_history``      reference_history       references of steps t−1 … t−h_r (option)
 ``supply_pressure``        1 (option)              supply gauge pressure / nominal gauge pressure
+``identification``         5 (option)              long-window plant identification (below)
 =========================  ======================  ==========================================
 
 Privileged entries (for an asymmetric critic): (P − P_atm)/(P_sup − P_atm), true position
 [stroke], piston velocity [stroke/period], supply and exhaust lift [plunger stroke], supply
 and exhaust current [V/R_0].
+
+Identification entries (option ``identification_window`` W > 0; :func:`pneumo_env.envs.
+kernels.update_identification`, exponential forgetting λ = 1 − 1/W, so ~W steps): the
+least-squares gains of the measured position change per unit duty of the supply valve and
+of the exhaust valve [stroke per period per unit duty], the share of steps each valve was
+driven [-] and the mean measured error reference − position [stroke]. All start at 0.
 """
 
 from __future__ import annotations
@@ -43,6 +50,17 @@ RESISTANCE_BOUNDS = (0.0, 3.0)
 """Coil resistance / nominal R_0 [-]: (5.1) from −273 °C to ~470 °C, with spread."""
 SUPPLY_PRESSURE_BOUNDS = (0.0, 2.0)
 """(P_sup − P_atm) / (P_sup,0 − P_atm) [-]: 0 to twice the nominal 7.2 bar gauge."""
+IDENTIFICATION_NAMES = (
+    "supply_gain",
+    "exhaust_gain",
+    "supply_share",
+    "exhaust_share",
+    "mean_error",
+)
+IDENTIFICATION_LOW = (-2.0, -2.0, 0.0, 0.0, -1.25)
+IDENTIFICATION_HIGH = (2.0, 2.0, 1.0, 1.0, 1.25)
+"""Gains [stroke per period per unit duty]: the fastest fill of the v1 plant moves ~0.2 of
+the stroke per period at full duty, so ±2 clips only the first steps' noisy quotients."""
 PRIVILEGED_NAMES = (
     "pressure",
     "true_position",
@@ -70,6 +88,8 @@ class ObservationLayout:
             reference and the position history do not).
         supply_pressure: the supply pressure is observed (a tank-pressure reading; not an
             input of the thesis's ECU).
+        identification: the 5 identification-filter entries are observed (the filter's
+            window is an env option; the layout only needs to know they are there).
     """
 
     action_dim: int = 1
@@ -78,6 +98,7 @@ class ObservationLayout:
     privileged: bool = False
     reference_history: int = 0
     supply_pressure: bool = False
+    identification: bool = False
 
     def __post_init__(self) -> None:
         if self.action_dim not in (1, 2):
@@ -93,6 +114,7 @@ class ObservationLayout:
             privileged=bool(kwargs.get("privileged", False)),
             reference_history=int(kwargs.get("reference_history", 0)),
             supply_pressure=bool(kwargs.get("include_supply_pressure", False)),
+            identification=int(kwargs.get("identification_window", 0)) > 0,
         )
 
     # ------------------------------------------------------------------ slices
@@ -143,8 +165,13 @@ class ObservationLayout:
         return slice(start, start + (1 if self.supply_pressure else 0))
 
     @property
+    def identification_slice(self) -> slice:
+        start = self.supply_pressure_slice.stop
+        return slice(start, start + (len(IDENTIFICATION_NAMES) if self.identification else 0))
+
+    @property
     def size(self) -> int:
-        return self.supply_pressure_slice.stop
+        return self.identification_slice.stop
 
     # ------------------------------------------------------------------ bounds
     def bounds(self, action_low: Any, action_high: Any) -> tuple[np.ndarray, np.ndarray]:
@@ -163,6 +190,8 @@ class ObservationLayout:
         high[self.privileged_states] = PRIVILEGED_HIGH if self.privileged else ()
         low[self.reference_history_slice], high[self.reference_history_slice] = REFERENCE_BOUNDS
         low[self.supply_pressure_slice], high[self.supply_pressure_slice] = SUPPLY_PRESSURE_BOUNDS
+        low[self.identification_slice] = IDENTIFICATION_LOW if self.identification else ()
+        high[self.identification_slice] = IDENTIFICATION_HIGH if self.identification else ()
         return low.astype(np.float32), high.astype(np.float32)
 
     def offsets(self) -> np.ndarray:
@@ -182,6 +211,8 @@ class ObservationLayout:
                 self.size,
                 self.supply_pressure_slice.start,
                 1 if self.supply_pressure else 0,
+                self.identification_slice.start,
+                1 if self.identification else 0,
             ],
             dtype=np.int64,
         )

@@ -25,6 +25,8 @@ MAX_EPISODE_STEPS = 4_320_000
 memory; run several episodes for longer experiments."""
 MAX_HISTORY = 1000
 """Longest observed history [steps] (20 s at 50 Hz)."""
+MAX_IDENTIFICATION_WINDOW = 30000
+"""Longest identification-filter window [steps] (10 min at 50 Hz)."""
 
 
 def _bool(name: str, value: Any) -> bool:
@@ -117,6 +119,10 @@ class EnvOptions:
     input of the thesis's controllers (chapter 6 uses the position and, for (5.2), the coil
     resistance); a truck's air-tank pressure sensor could give it. The reading is exact (no
     noise is drawn, so the episode's random stream is the same with and without it)."""
+    identification_window: int = 0
+    """Window W [steps] of the long-window identification filter whose 5 entries are then
+    observed (0: off; :func:`pneumo_env.envs.kernels.update_identification`). Built from the
+    ECU's own duties, position readings and set-points only; it draws nothing."""
     error_weight: float = 1.0
     """w_err of the reward (:mod:`pneumo_env.reward`)."""
     opening_weight: float = 0.05
@@ -162,6 +168,11 @@ class EnvOptions:
             self,
             "reference_history",
             _int("reference_history", self.reference_history, 0, MAX_HISTORY),
+        )
+        set_(
+            self,
+            "identification_window",
+            _int("identification_window", self.identification_window, 0, MAX_IDENTIFICATION_WINDOW),
         )
         for name in ("error_weight", "opening_weight", "duty_weight"):
             set_(self, name, _float(name, getattr(self, name), 0.0, math.inf))

@@ -279,3 +279,78 @@ def test_render_rgb_array() -> None:
     frame = env.render()
     assert frame.ndim == 3 and frame.shape[2] == 3 and frame.dtype == np.uint8
     env.close()
+
+
+def _identification_reference(measured, duties, refs, window: int) -> np.ndarray:
+    """The filter of ``kernels.update_identification`` written out in numpy, step by step."""
+    from pneumo_env.envs.kernels import IDENT_EPS, IDENT_FREE
+
+    lam, g = 1.0 - 1.0 / window, 1.0 / window
+    dxs = d2s = dxe = d2e = ons = one = err = 0.0
+    out = []
+    for t in range(1, len(measured)):
+        before, dm = measured[t - 1], measured[t] - measured[t - 1]
+        ds, de = duties[t - 1]
+        if IDENT_FREE[0] < before < IDENT_FREE[1]:
+            dxs, d2s = lam * dxs + g * dm * ds, lam * d2s + g * ds * ds
+            dxe, d2e = lam * dxe - g * dm * de, lam * d2e + g * de * de
+        ons, one = lam * ons + g * (ds > 0), lam * one + g * (de > 0)
+        err = lam * err + g * (refs[t] - measured[t])
+        out.append([dxs / (d2s + IDENT_EPS), dxe / (d2e + IDENT_EPS), ons, one, err])
+    return np.array(out)
+
+
+def test_identification_filter_is_its_recursion_and_changes_nothing_else() -> None:
+    """``identification_window`` appends the 5 entries of the long-window filter: they equal
+    the recursion written out in numpy from the observed readings, duties and references
+    (float32, 1e-6), start at 0 after every reset, and the filter draws nothing, so the other
+    entries and the rewards equal an env without it bit for bit."""
+    kw = {"randomization": "default", "history": 2, "sensor_noise_std": 0.002}
+    env = PneumoActuatorEnv(identification_window=40, **kw)
+    plain = PneumoActuatorEnv(**kw)
+    layout = env.observation_layout
+    assert layout.identification_slice == slice(plain.observation_layout.size, layout.size)
+    assert layout == ObservationLayout.from_env_kwargs({"identification_window": 40, **kw})
+    rng = np.random.default_rng(0)
+    for seed in (1, 2):
+        obs, _ = env.reset(seed=seed)
+        ref, _ = plain.reset(seed=seed)
+        np.testing.assert_array_equal(obs[layout.identification_slice], np.zeros(5))
+        measured, refs, duties, seen = [obs[0]], [obs[1]], [], []
+        for t in range(120):
+            u = np.array([rng.uniform(-0.7, 0.7) if t % 10 < 6 else 0.0], np.float32)
+            obs, r, *_ = env.step(u)
+            ref, r_plain, *_ = plain.step(u)
+            assert r == r_plain
+            np.testing.assert_array_equal(obs[: plain.observation_layout.size], ref)
+            duties.append((max(float(u[0]), 0.0), max(-float(u[0]), 0.0)))  # signed (6.1)-(6.2)
+            measured.append(float(env._engine.measured[0]))  # float64 (obs[0] is float32)
+            refs.append(env._engine.reference_now(0))
+            seen.append(obs[layout.identification_slice])
+        expected = _identification_reference(measured, duties, refs, 40)
+        np.testing.assert_allclose(np.array(seen), expected, atol=1e-6, rtol=1e-6)
+        assert expected[-1, 2] > 0.1 and expected[-1, 3] > 0.1  # both valves were driven
+
+
+def test_identification_gains_see_the_supply_pressure() -> None:
+    """The same open-loop pulse train away from the end stops on the nominal plant and on a
+    plant with 5.2 bar instead of 8.2 bar supply: the fill gain drops with the supply
+    pressure (less flow through the same orifice, (2.31)), by more than 20 %; the vent
+    gain does not rise (the piston is vented from the same positions)."""
+    from pneumo_env.params import PlantParams
+
+    nominal = PlantParams()
+    weak = nominal.replace(supply_pressure_pa=5.2e5)
+    gains = []
+    for params in (nominal, weak):
+        env = PneumoActuatorEnv(params=params, identification_window=200)
+        obs, _ = env.reset(seed=0, options={"initial_position": 0.5, "reference": [0.5] * 10})
+        for _ in range(400):  # hold near mid-stroke with a bang-bang pulse per period
+            u = 0.35 if obs[0] < 0.5 else -0.35
+            obs, *_ = env.step(np.array([u], np.float32))
+            assert 0.1 < obs[0] < 0.9
+        gains.append(obs[env.observation_layout.identification_slice][:2])
+    (fill_n, vent_n), (fill_w, vent_w) = gains
+    assert fill_n > 0.0 and vent_n > 0.0
+    assert fill_w < 0.8 * fill_n, (fill_w, fill_n)
+    assert vent_w < 1.1 * vent_n, (vent_w, vent_n)

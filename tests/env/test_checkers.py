@@ -38,6 +38,7 @@ OPTION_SETS = [
     {"history": 3, "include_coil_resistance": True, "privileged": True},
     {"reference_history": 4, "history": 1},
     {"include_supply_pressure": True, "randomization": "default"},
+    {"identification_window": 50, "history": 2},
     {"sensor_noise_std": 0.01, "quantization_step": 0.001, "squared_error": True},
     {"action_mode": "two_channel", "history": 2},
 ]

@@ -115,6 +115,7 @@ def _assert_same_info(a: dict, b: dict) -> None:
             },
         ),
         ("PneumoActuatorRandomized-v1", {"action_mode": "two_channel", "history": 1}),
+        ("PneumoActuatorRandomized-v1", {"identification_window": 3, "sensor_noise_std": 0.01}),
     ],
 )
 def test_native_info_and_options_equal_sync_vector(env_id: str, kwargs: dict) -> None:
