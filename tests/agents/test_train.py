@@ -159,6 +159,11 @@ METHODS = {
         "env_kwargs": {"history": 2, "reference_history": 3},
         "eval_env_kwargs": {"history": 2, "reference_history": 3},
     },
+    "identification_filter": {
+        "vec_env": "native",
+        "env_kwargs": {"history": 2, "identification_window": 20},
+        "eval_env_kwargs": {"history": 2, "identification_window": 20},
+    },
     "recurrent_ppo": {"algo": "recurrent_ppo"},
     "asymmetric_critic": {
         "asymmetric_critic": True,
@@ -195,7 +200,7 @@ def test_short_run_of_each_method_saves_loads_and_reproduces(method, tmp_path):
     actions = []
     for folder in (run, run, twin):
         policy = load_agent(str(folder))
-        for key in ("history", "reference_history"):  # the loader builds what it observes
+        for key in ("history", "reference_history", "identification_window"):  # what it observes
             if key in kwargs:
                 assert policy.env_kwargs[key] == kwargs[key]
         env = gym.make("PneumoActuatorRandomized-v1", **kwargs)
