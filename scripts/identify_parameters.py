@@ -16,6 +16,10 @@ and the family mixture, on the "default" plant set; one plant per episode of
 env seeds ``--seed`` + i, test plants from ``--seed`` + 500 000 + i: both clear of the suite's
 TEST (1000-1999) and validation (9000-9002) seeds.
 
+An agent that observes the long-window identification filter (env option
+``identification_window``) is scored twice on the same data: with every input and without the
+filter's columns (``inputs`` in r2.csv), which is what the filter adds.
+
 Usage::
 
     python scripts/identify_parameters.py --out docs/identification
@@ -34,10 +38,12 @@ from agents.imitate import PARAMETER_LABELS, parameter_labels
 
 
 def collect(agent_name: str, n_plants: int, seed: int, episode_steps: int, stride: int):
-    """(inputs, labels, plant index) of ``n_plants`` episodes driven by the agent; the inputs
-    are the observation and the differences of its successive measured positions (the
-    responses a parameter would show in, 1e-3 of stroke, standardised apart from the
-    positions themselves)."""
+    """(inputs, labels, plant index, identification columns) of ``n_plants`` episodes driven
+    by the agent; the inputs are the observation and the differences of its successive
+    measured positions (the responses a parameter would show in, 1e-3 of stroke,
+    standardised apart from the positions themselves); the last item indexes the input
+    columns of the identification filter (env option ``identification_window``; empty if
+    the agent does not observe it)."""
     import gymnasium as gym
     from gymnasium.vector import AutoresetMode
 
@@ -74,7 +80,8 @@ def collect(agent_name: str, n_plants: int, seed: int, episode_steps: int, strid
             obs, *_ = venv.step(np.asarray(act, dtype=np.float32))
             starts[:] = False
     venv.close()
-    return np.concatenate(xs), np.concatenate(ps), np.concatenate(ids)
+    ident = np.arange(layout.size)[layout.identification_slice]
+    return np.concatenate(xs), np.concatenate(ps), np.concatenate(ids), ident
 
 
 def r2_score(pred: np.ndarray, z: np.ndarray, used: np.ndarray) -> np.ndarray:
@@ -148,19 +155,27 @@ def main() -> int:
     args = parser.parse_args()
     start = time.perf_counter()
     n_max = max(args.train_plants)
-    x_all, p_all, ids = collect(args.agent, n_max, args.seed, args.episode_steps, args.stride)
-    x_te, p_te, id_te = collect(args.agent, args.test_plants, args.seed + 500_000,
-                                args.episode_steps, args.stride)  # fmt: skip
+    x_all, p_all, ids, ident = collect(args.agent, n_max, args.seed, args.episode_steps,
+                                       args.stride)  # fmt: skip
+    x_te, p_te, id_te, _ = collect(args.agent, args.test_plants, args.seed + 500_000,
+                                   args.episode_steps, args.stride)  # fmt: skip
+    # With the identification filter observed, the same data scored once more without its
+    # columns: what the filter adds to the window, on the same plants and closed loop.
+    input_sets = {"all": np.arange(x_all.shape[1])}
+    if ident.size:
+        input_sets["without_identification"] = np.setdiff1d(input_sets["all"], ident)
     rows = []
     for n in sorted(args.train_plants):
         keep = ids < n
-        scores = fit_and_score(x_all[keep], p_all[keep], ids[keep], x_te, p_te, id_te,
-                               args.seed, args.epochs)  # fmt: skip
-        for over, r2 in zip(("observation", "episode"), scores, strict=True):
-            rows.append({"train_plants": n, "samples": int(keep.sum()), "r2_of": over,
-                         **{k: None if np.isnan(v) else round(float(v), 4)
-                            for k, v in zip(PARAMETER_LABELS, r2, strict=True)}})  # fmt: skip
-            print(" ".join(f"{k}={v}" for k, v in rows[-1].items()), flush=True)
+        for inputs, cols in input_sets.items():
+            scores = fit_and_score(x_all[keep][:, cols], p_all[keep], ids[keep], x_te[:, cols],
+                                   p_te, id_te, args.seed, args.epochs)  # fmt: skip
+            for over, r2 in zip(("observation", "episode"), scores, strict=True):
+                rows.append({"train_plants": n, "samples": int(keep.sum()), "inputs": inputs,
+                             "r2_of": over,
+                             **{k: None if np.isnan(v) else round(float(v), 4)
+                                for k, v in zip(PARAMETER_LABELS, r2, strict=True)}})  # fmt: skip
+                print(" ".join(f"{k}={v}" for k, v in rows[-1].items()), flush=True)
     args.out.mkdir(parents=True, exist_ok=True)
     header = list(rows[0])
     (args.out / "r2.csv").write_text(
