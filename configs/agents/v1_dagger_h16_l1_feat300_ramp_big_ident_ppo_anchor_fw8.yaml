@@ -3,7 +3,15 @@
 # filter (v1_dagger_h16_l1_feat300_ramp_big_ident.yaml: identification_window 500), anchored to
 # that student. Everything else is the recipe's, so the difference is the filter's.
 #   python -m agents.sweep --config configs/agents/v1_dagger_h16_l1_feat300_ramp_big_ident_ppo_anchor_fw8.yaml \
-#     --grid opening_weight=0.25 --seeds 100 --ray
+#     --grid opening_weight=0.25 --seeds 100 200 --ray
+# Rule fixed before the runs (2026-12-25): the seed with more family means better on both
+# metrics than every controller on the family validation set (seeds 9000-9004, all eight
+# plant sets, 60 s per family; ties: less error) is polished with the shipped polish's
+# settings (configs/agents/v1_dagger_anchor_ppo_polish.yaml with lr 2e-5, beta 16, holding
+# envs' beta 64, moving price 4.0); the polish goes on TEST and is shipped only if on family
+# validation it is better on both than every controller in 8 of 8 family means and either
+# has more than 1 significant family or error <= 0.521 % at <= 372 openings per min (the
+# shipped v1_dagger_polish_ppo there: 0.521 / 372, 8 of 8, 1 significant).
 name: v1_dagger_h16_l1_feat300_ramp_big_ident_ppo_anchor_fw8
 algo: ppo
 env_id: PneumoActuatorRandomized-v1
