@@ -16,7 +16,9 @@ mean difference; the L1 form matches the L1-fitted students and keeps a zero-cos
 exact agreement). The weight may differ per sub-env (``TrainConfig.env_groups[j]
 .anchor_weight``: hold the start on some reference families, free it on others). Only
 training sees it: evaluation, the learning curve's returns (``VecMonitor`` sits inside this
-wrapper) and the scoreboard use the env's reward.
+wrapper) and the scoreboard use the env's reward. With ``TrainConfig.init_widen`` the learner
+observes new trailing entries the anchor never saw (:mod:`agents.widen`); the anchor then
+reads the observation's first ``inputs`` entries, its own.
 """
 
 from __future__ import annotations
@@ -36,10 +38,22 @@ class AnchorVecEnv(VecEnvWrapper):
         anchor: an SB3 policy (``model.policy``) whose deterministic action is the anchor.
         weight: penalty per unit of duty deviation [reward units per duty], >= 0: one number
             for every sub-env, or one per sub-env (a sequence of ``venv.num_envs`` numbers).
+        inputs: the anchor reads the first ``inputs`` entries of each observation (a widened
+            learner's observation extends the anchor's with trailing entries); None: all.
     """
 
-    def __init__(self, venv: VecEnv, anchor: Any, weight: float | Sequence[float]) -> None:
+    def __init__(
+        self,
+        venv: VecEnv,
+        anchor: Any,
+        weight: float | Sequence[float],
+        inputs: int | None = None,
+    ) -> None:
         super().__init__(venv)
+        size = int(venv.observation_space.shape[0])
+        if inputs is not None and not 1 <= int(inputs) <= size:
+            raise ValueError(f"AnchorVecEnv inputs={inputs!r} must be in [1, {size}]")
+        self.inputs = size if inputs is None else int(inputs)
         if np.ndim(weight) > 1 or (np.ndim(weight) == 1 and len(weight) != venv.num_envs):
             raise ValueError(
                 f"AnchorVecEnv weight={weight!r}: one number or one per sub-env ({venv.num_envs})"
@@ -56,7 +70,7 @@ class AnchorVecEnv(VecEnvWrapper):
 
     def anchor_actions(self, obs: np.ndarray) -> np.ndarray:
         """The anchor policy's deterministic, clipped actions for a batch of observations."""
-        actions, _ = self.anchor.predict(obs, deterministic=True)
+        actions, _ = self.anchor.predict(obs[:, : self.inputs], deterministic=True)
         return np.clip(np.asarray(actions, np.float64), self._low, self._high)
 
     def reset(self) -> np.ndarray:

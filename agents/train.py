@@ -182,12 +182,12 @@ class TrainConfig:
         if self.env_groups is not None:
             self._check_env_groups()
         if max(self.anchor_weights()) > 0.0 and (
-            self.init_from is None or self.algo != "ppo" or self.init_widen or self.normalize_obs
+            self.init_from is None or self.algo != "ppo" or self.normalize_obs
         ):
             raise UserError(
                 f"TrainConfig.anchor_weight={self.anchor_weights()!r} (per sub-env) needs "
                 "init_from and algo='ppo', "
-                "without init_widen or normalize_obs (the anchor acts on the saved model's inputs)"
+                "without normalize_obs (the anchor acts on the saved model's raw inputs)"
             )
         if not self.name or "/" in self.name or self.name in (".", ".."):
             raise UserError(f"TrainConfig.name={self.name!r} must be a folder name (no '/')")
@@ -482,7 +482,8 @@ def train(cfg: TrainConfig) -> Path:
         from agents.anchor import AnchorVecEnv
 
         anchor = PPO.load(cfg.init_from, device="cpu").policy
-        venv = AnchorVecEnv(venv, anchor, cfg.anchor_weights())
+        inputs = int(anchor.observation_space.shape[0]) if cfg.init_widen else None
+        venv = AnchorVecEnv(venv, anchor, cfg.anchor_weights(), inputs)  # widened: its own entries
     if cfg.normalize_obs:
         venv = VecNormalize(venv, norm_obs=True, norm_reward=False)
 

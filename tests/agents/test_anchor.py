@@ -74,6 +74,46 @@ def test_a_weight_per_sub_env_penalises_each_sub_env_by_its_own():
         assert np.all(deviation[1:] > 0.0)  # the test would see a missing penalty
 
 
+class WidthCheckingAnchor(LinearAnchor):
+    """:class:`LinearAnchor` that refuses an observation wider than its own ``size``."""
+
+    def __init__(self, size: int) -> None:
+        self.size = size
+
+    def predict(self, obs, deterministic=True):
+        assert obs.shape[1] == self.size, obs.shape
+        return super().predict(obs, deterministic)
+
+
+def test_a_widened_learners_anchor_reads_only_its_own_leading_entries():
+    """The learner observes the identification filter (5 trailing entries) the anchor never
+    saw: with ``inputs`` the anchor gets exactly the plain observation's entries, and the
+    penalty equals the one computed on the env without the filter (same seed and actions)."""
+    narrow, wide = (
+        NativeVecEnv(ENV_ID, 2, {}),
+        NativeVecEnv(ENV_ID, 2, {"identification_window": 9}),
+    )
+    size = narrow.observation_space.shape[0]
+    assert wide.observation_space.shape[0] == size + 5
+    a_narrow = AnchorVecEnv(narrow, WidthCheckingAnchor(size), 1.5)
+    a_wide = AnchorVecEnv(wide, WidthCheckingAnchor(size), 1.5, inputs=size)
+    for env in (a_narrow, a_wide):
+        env.seed(2)
+    o_n, o_w = a_narrow.reset(), a_wide.reset()
+    rng = np.random.default_rng(3)
+    for _ in range(6):
+        np.testing.assert_array_equal(o_n, o_w[:, :size])
+        actions = rng.uniform(-1.0, 1.0, (2, 1)).astype(np.float32)
+        a_narrow.step_async(actions)
+        a_wide.step_async(actions)
+        o_n, r_n, _, i_n = a_narrow.step_wait()
+        o_w, r_w, _, i_w = a_wide.step_wait()
+        np.testing.assert_array_equal(r_n, r_w)
+        assert [i["anchor_penalty"] for i in i_n] == [i["anchor_penalty"] for i in i_w]
+    with pytest.raises(ValueError, match=r"inputs=0 must be in \[1, "):
+        AnchorVecEnv(NativeVecEnv(ENV_ID, 1, {}), LinearAnchor(), 1.0, inputs=0)
+
+
 def test_bad_weight_and_config_are_errors(tmp_path):
     with pytest.raises(ValueError, match="weight"):
         AnchorVecEnv(NativeVecEnv(ENV_ID, 1, {}), LinearAnchor(), -1.0)

@@ -364,3 +364,27 @@ def test_linear_learning_rate_schedule_is_checked_and_reaches_sb3(tmp_path):
     assert abs(model.lr_schedule(0.0) - 1e-4) < 1e-12
     last = model.policy.optimizer.param_groups[0]["lr"]
     assert abs(last - 1e-4) < 1e-12
+
+
+def test_init_widen_with_an_anchor_onto_the_identification_filter(tmp_path):
+    """A saved model continued on the observation with the identification filter (5 more
+    entries), anchored to itself: the config is accepted, the run saves a model that observes
+    the 5 entries, and before any update the widened learner acts as its anchor (the
+    first evaluation equals the saved model's to 1 %, as in the test above)."""
+    from stable_baselines3 import PPO
+
+    first = train(_method(tmp_path, "first"))
+    wide = {"identification_window": 50}
+    run = train(
+        _method(
+            tmp_path, "wide", init_from=str(first / "model.zip"), init_widen=True,
+            anchor_weight=8.0, env_kwargs=wide, eval_env_kwargs=wide,
+        )
+    )  # fmt: skip
+    old = PPO.load(first / "model.zip", device="cpu")
+    new = PPO.load(run / "model.zip", device="cpu")
+    assert new.observation_space.shape[0] == old.observation_space.shape[0] + 5
+    last_of_first = (first / "learning_curve.csv").read_text().splitlines()[-1].split(",")
+    first_of_wide = (run / "learning_curve.csv").read_text().splitlines()[1].split(",")
+    for col in (4, 5):  # error_weighted_mean, openings_mean
+        assert float(first_of_wide[col]) == pytest.approx(float(last_of_first[col]), rel=1e-2)
