@@ -167,7 +167,7 @@ class EpisodeEngine:
             b.supply_pressure_pa - b.atmospheric_pressure_pa
         )
         self.episode_params[i] = episode_summary(params, self.noise_std[i], verdict)
-        self._ep[i, K.EP_IDENT : K.EP_IDENT + 7] = 0.0  # the identification filter restarts
+        self._ep[i, K.EP_IDENT : K.EP_IDENT + K.N_IDENT_STATE] = 0.0  # the filter restarts
         self.k[i] = 0
         z = rng.standard_normal() if self.noise_std[i] > 0.0 else 0.0
         self.measured[i] = K.measure(

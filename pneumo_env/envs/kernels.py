@@ -35,7 +35,7 @@ EP_REWARD = 4  # the reward of the latest step
 EP_TERMS = 5  # 3 columns: the reward's cost terms (pneumo_env.reward.REWARD_TERMS)
 EP_DUTY = 8  # 2 columns: supply, exhaust duty applied in the latest step
 EP_SUPPLY = 10  # (P_sup − P_atm) / (P_sup,0 − P_atm) of the episode's plant
-EP_IDENT = 11  # 7 columns: the identification filter's averages, slots F_* below
+EP_IDENT = 11  # N_IDENT_STATE (7) columns: the identification filter's averages, slots F_*
 N_EP = 18
 
 # ints columns
@@ -80,7 +80,8 @@ N_OFF = 19
 
 # identification-filter slots, relative to EP_IDENT: exponentially weighted averages
 # (weight 1 − λ on the newest step) of what the ECU sees, see ``update_identification``
-F_DX_SUP, F_D2_SUP, F_DX_EXH, F_D2_EXH, F_ON_SUP, F_ON_EXH, F_ERROR = range(7)
+N_IDENT_STATE = 7
+F_DX_SUP, F_D2_SUP, F_DX_EXH, F_D2_EXH, F_ON_SUP, F_ON_EXH, F_ERROR = range(N_IDENT_STATE)
 IDENT_FREE = (0.02, 0.98)
 """[stroke] readings between which a step counts in the gains (outside: at an end stop)."""
 IDENT_EPS = 1e-4
@@ -197,11 +198,10 @@ def update_identification(i, before, dm, error, ep, cfg):
     [stroke], d the duty that valve was given in it; for the exhaust −Δm), fitted on the
     steps that start off the end stops (reading ``before`` inside :data:`IDENT_FREE`), plus
     the share of steps each valve was driven and the mean measured error ``error`` [stroke].
-    Every input
-    is what the ECU has (its own duties, its position sensor, its set-point), so the filter
-    is realisable on it; it summarises ~1/(1 − λ) steps the position history does not reach,
-    the plant's fill and vent strength (supply pressure, valve spread, friction) and a
-    standing offset.
+    Every input is what the ECU has (its own duties, its position sensor, its set-point), so
+    the filter is realisable on it; it summarises ~1/(1 − λ) steps the position history does
+    not reach: the plant's fill and vent strength (supply pressure, valve spread, friction)
+    and a standing offset.
     """
     lam = cfg[C_IDENT_DECAY]
     g = 1.0 - lam
