@@ -59,8 +59,9 @@ IDENTIFICATION_NAMES = (
 )
 IDENTIFICATION_LOW = (-2.0, -2.0, 0.0, 0.0, -1.25)
 IDENTIFICATION_HIGH = (2.0, 2.0, 1.0, 1.0, 1.25)
-"""Gains [stroke per period per unit duty]: the fastest fill of the v1 plant moves ~0.2 of
-the stroke per period at full duty, so ±2 clips only the first steps' noisy quotients."""
+"""Gains [stroke per period per unit duty]: at full duty the v1 plant moves at most 0.22 of
+the stroke per period (0.24 on ``harsh``; measured from x = 0, 5 seeds each, filling then
+venting), so ±2 clips only the first steps' noisy quotients."""
 PRIVILEGED_NAMES = (
     "pressure",
     "true_position",
