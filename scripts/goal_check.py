@@ -33,10 +33,11 @@ import csv
 from pathlib import Path
 
 import numpy as np
+from scipy import stats as scipy_stats
 
 from pneumo_env.evaluation.scoreboard import ERROR, OPENINGS, paired_rows
 from pneumo_env.evaluation.scoreboard import LEARNED_PREFIXES as LEARNED
-from pneumo_env.evaluation.stats import paired_comparison
+from pneumo_env.evaluation.stats import paired_comparison, t_quantile
 
 
 def _read(path: Path) -> list[dict]:
@@ -96,6 +97,44 @@ def goal_families(
                 ok &= pc.difference.mean < 0.0 and (pc.significant or not significant)
         out[family] = ok
     return out
+
+
+def seeds_to_resolve(diff: float, half_width: float, n: int, cap: int = 10_000) -> int:
+    """The fewest seeds at which a paired mean difference ``diff`` with the spread its 95 %
+    interval ``half_width`` over ``n`` seeds implies (s = half_width·√n / t_{n−1}) would have
+    an interval excluding zero, t_{m−1}·s/√m < |diff|; ``n`` if it already does, ``cap`` if no
+    m below it does (e.g. a zero difference). A power reading at the measured effect, not a
+    promise: the next seeds have their own mean."""
+    if half_width < abs(diff):
+        return n
+    if diff == 0.0 or n < 2:
+        return cap
+    s = half_width * np.sqrt(n) / t_quantile(0.95, n - 1)
+    m = np.arange(n + 1, cap)
+    ok = np.flatnonzero(_T95[m - 1] * s / np.sqrt(m) < abs(diff))
+    return int(m[ok[0]]) if ok.size else cap
+
+
+_T95 = np.r_[np.nan, scipy_stats.t.ppf(0.975, np.arange(1, 10_000))]
+"""t_{0.975, dof} by dof (index 0 unused), for :func:`seeds_to_resolve`."""
+
+
+def resolve_counts(paired: list[dict], agent: str, controllers: list[str]) -> dict:
+    """{cell: seeds its weakest comparison needs} over the cells where ``agent`` is better on
+    both than every controller in the mean paired difference: the largest
+    :func:`seeds_to_resolve` over the controllers and both metrics."""
+    need: dict = collections.defaultdict(int)
+    mean_ok = goal_cells(paired, agent, controllers, significant=False)
+    for r in paired:
+        if r["candidate"] != agent or r["baseline"] not in controllers:
+            continue
+        if not mean_ok.get(r["reference"], {}).get(r["plant_set"], False):
+            continue
+        key = (r["reference"], r["plant_set"])
+        for m in (ERROR, OPENINGS):
+            n = seeds_to_resolve(float(r[f"{m}_diff"]), float(r[f"{m}_diff_ci"]), int(r["seeds"]))
+            need[key] = max(need[key], n)
+    return dict(need)
 
 
 def _count(cells: dict) -> str:
@@ -161,6 +200,15 @@ def main() -> None:
             (False, "the same in the mean paired difference only"),
         ):
             print(f"{label}: {_count(goal_cells(paired, agent, controllers, significant))}")
+        need = resolve_counts(paired, agent, controllers)
+        n_now = max((int(r["seeds"]) for r in paired if r["candidate"] == agent), default=0)
+        bins = [("now", sum(v <= n_now for v in need.values()))]
+        bins += [(f"<= {b}", sum(max(lo, n_now) < v <= b for v in need.values()))
+                 for lo, b in ((0, 20), (20, 40), (40, 100), (100, 1000)) if b > n_now]  # fmt: skip
+        bins.append(("more", sum(v > 1000 for v in need.values())))
+        print(f"those {len(need)} cells by the seeds their weakest comparison needs to be "
+              "significant at its measured mean and spread: "
+              + ", ".join(f"{k}: {v}" for k, v in bins))  # fmt: skip
         for significant, label in ((True, "significantly"), (False, "in the mean only")):
             fams = goal_families(numeric, agent, controllers, significant)
             ok = [f for f, v in fams.items() if v]

@@ -61,6 +61,47 @@ def test_merge_refuses_other_episodes(tmp_path) -> None:
         _script("rebuild_scoreboard").main([str(a), "--add", str(c)])
 
 
+def _with_seeds(seeds: list[str]) -> list[str]:
+    i = SMALL.index("--seeds")
+    return [*SMALL[: i + 1], *seeds, *SMALL[i + 3 :]]
+
+
+def test_more_seeds_merge_equals_one_run_with_all_seeds(tmp_path) -> None:
+    """``--add-seeds``: the rows of a run on other seeds join the folder's; rows, summary and
+    paired comparisons equal one run over all the seeds (a row depends only on its episode);
+    a policy only the other folder ran is ignored; a seed run twice, other cells or a policy
+    missing there are refused."""
+    a, b, both = tmp_path / "a", tmp_path / "b", tmp_path / "both"
+    agent = "agent:v1_residual_pid"  # an agent: the folder has paired comparisons
+    assert evaluate(["--policies", "pid", agent, *_with_seeds(["1000", "1001"]),
+                     "--out", str(a)]) == 0  # fmt: skip
+    assert evaluate(["--policies", "pid", "fuzzy_i", agent, *_with_seeds(["1002", "1003"]),
+                     "--out", str(b)]) == 0  # fmt: skip
+    seeds = ["1000", "1001", "1002", "1003"]
+    assert evaluate(["--policies", "pid", agent, *_with_seeds(seeds), "--out", str(both)]) == 0
+    rebuild = _script("rebuild_scoreboard")
+    rebuild.main([str(a), "--add-seeds", str(b)])
+    for name in ("rows.csv", "summary.csv", "paired.csv"):
+        assert _untimed(a / name) == _untimed(both / name), name
+    assert {r["seed"] for r in _untimed(a / "rows.csv")} == set(seeds)
+    assert "fuzzy_i" not in {r["policy"] for r in _untimed(a / "rows.csv")}
+    run = json.loads((a / "run.json").read_text())
+    assert [x["command"] for x in run["added_seeds"]] == [
+        json.loads((b / "run.json").read_text())["command"]
+    ]
+    with pytest.raises(SystemExit, match=r"seeds \[1002, 1003\] in both"):
+        rebuild.main([str(a), "--add-seeds", str(b)])
+    c = tmp_path / "c"
+    other_cells = [x if x != "default" else "harsh" for x in _with_seeds(["1004"])]
+    assert evaluate(["--policies", "pid", agent, *other_cells, "--out", str(c)]) == 0
+    with pytest.raises(SystemExit, match="other cells"):
+        rebuild.main([str(a), "--add-seeds", str(c)])
+    d = tmp_path / "d"
+    assert evaluate(["--policies", "pid", *_with_seeds(["1005"]), "--out", str(d)]) == 0
+    with pytest.raises(SystemExit, match="no rows there for"):
+        rebuild.main([str(a), "--add-seeds", str(d)])
+
+
 def test_static_mask_counts_samples_since_the_last_change() -> None:
     r = np.array([0.2, 0.2, 0.2, 0.5, 0.5, 0.5, 0.5, 0.1])
     mask = _script("dead_band").static_mask(r, 2)
@@ -277,3 +318,40 @@ def test_tracking_bias_cli_prints_a_line_per_policy_and_plant_set(capsys) -> Non
         assert sum(shares) == pytest.approx(1.0, abs=0.011)  # printed to 2 decimals
     with pytest.raises(SystemExit):
         tracking_bias.main(["--policies", "pid", "--steps", "1"])
+
+
+def test_seeds_to_resolve_is_the_first_seed_count_whose_interval_excludes_zero() -> None:
+    """At the measured mean d and spread s (from the 95 % half-width over n seeds), the count
+    m returned is the first with t_{m-1}·s/√m < |d|: it holds at m and fails at m − 1; an
+    interval already excluding zero needs n; a zero difference never resolves (the cap)."""
+    from scipy import stats
+
+    goal_check = _script("goal_check")
+    n, d, hw = 10, -1.0, 1.5
+    s = hw * np.sqrt(n) / stats.t.ppf(0.975, n - 1)
+    m = goal_check.seeds_to_resolve(d, hw, n)
+    assert 15 <= m <= 25  # ≈ (2 s / |d|)² = 17.6 plus the t factor's excess
+    assert stats.t.ppf(0.975, m - 1) * s / np.sqrt(m) < abs(d)
+    assert stats.t.ppf(0.975, m - 2) * s / np.sqrt(m - 1) >= abs(d)
+    assert goal_check.seeds_to_resolve(-1.0, 0.5, n) == n
+    assert goal_check.seeds_to_resolve(0.0, 0.5, n) == 10_000
+    assert goal_check.seeds_to_resolve(1.0, 3.0, n) == goal_check.seeds_to_resolve(-1.0, 3.0, n)
+
+
+def test_resolve_counts_takes_the_weakest_comparison_of_the_cells_better_in_the_mean() -> None:
+    goal_check = _script("goal_check")
+
+    def row(plant_set, baseline, d_err, ci_err, d_open, ci_open):
+        return {"candidate": "agent:a", "baseline": baseline, "reference": "sine",
+                "plant_set": plant_set, "better_on_both": str(ci_err < -d_err and
+                                                               ci_open < -d_open),
+                "mean_abs_error_pct_diff": str(d_err), "mean_abs_error_pct_diff_ci": str(ci_err),
+                "openings_per_min_diff": str(d_open), "openings_per_min_diff_ci": str(ci_open),
+                "seeds": "10"}  # fmt: skip
+
+    paired = [row("nominal", "pid", -0.1, 0.05, -5.0, 1.0),  # significant on both: 10
+              row("nominal", "fuzzy_i", -0.1, 0.15, -5.0, 1.0),  # error needs more
+              row("harsh", "pid", -0.1, 0.05, 1.0, 1.0)]  # worse on openings: not counted
+    need = goal_check.resolve_counts(paired, "agent:a", ["pid", "fuzzy_i"])
+    assert set(need) == {("sine", "nominal")}
+    assert need[("sine", "nominal")] == goal_check.seeds_to_resolve(-0.1, 0.15, 10) > 10
