@@ -349,9 +349,11 @@ def test_resolve_counts_takes_the_weakest_comparison_of_the_cells_better_in_the_
                 "openings_per_min_diff": str(d_open), "openings_per_min_diff_ci": str(ci_open),
                 "seeds": "10"}  # fmt: skip
 
-    paired = [row("nominal", "pid", -0.1, 0.05, -5.0, 1.0),  # significant on both: 10
-              row("nominal", "fuzzy_i", -0.1, 0.15, -5.0, 1.0),  # error needs more
-              row("harsh", "pid", -0.1, 0.05, 1.0, 1.0)]  # worse on openings: not counted
+    paired = [
+        row("nominal", "pid", -0.1, 0.05, -5.0, 1.0),  # significant on both: 10 seeds
+        row("nominal", "fuzzy_i", -0.1, 0.15, -5.0, 1.0),  # its error needs more
+        row("harsh", "pid", -0.1, 0.05, 1.0, 1.0),  # worse on openings: not counted
+    ]
     need = goal_check.resolve_counts(paired, "agent:a", ["pid", "fuzzy_i"])
     assert set(need) == {("sine", "nominal")}
     assert need[("sine", "nominal")] == goal_check.seeds_to_resolve(-0.1, 0.15, 10) > 10
