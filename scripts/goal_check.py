@@ -137,6 +137,36 @@ def resolve_counts(paired: list[dict], agent: str, controllers: list[str]) -> di
     return dict(need)
 
 
+ABBREV = {"pid": "P", "fuzzy_i": "F", "p_feedforward": "X", "gain_scheduled": "G",
+          "resistance_feedforward": "R"}  # fmt: skip
+"""One letter per controller for :func:`cell_grid` (others: their first letter)."""
+
+
+def cell_grid(paired: list[dict], agent: str, controllers: list[str]) -> dict:
+    """{family: {plant set: what stands between the cell and the goal}}: "ok" when ``agent``
+    is significantly better on both than every controller there; else, per controller not
+    beaten significantly on a metric, its letter (:data:`ABBREV`) and ``e`` (error) or ``o``
+    (openings) — upper-case when the agent is significantly *worse* on it, lower-case when the
+    interval holds zero. E.g. ``Re fo``: significantly worse on error than the resistance
+    feedforward, openings not resolved against fuzzy-I."""
+    marks: dict = collections.defaultdict(list)
+    for r in paired:
+        if r["candidate"] != agent or r["baseline"] not in controllers:
+            continue
+        key = (r["reference"], r["plant_set"])
+        marks.setdefault(key, [])
+        letter = ABBREV.get(r["baseline"], r["baseline"][:1].upper())
+        for m, tag in ((ERROR, "e"), (OPENINGS, "o")):
+            d, hw = float(r[f"{m}_diff"]), float(r[f"{m}_diff_ci"])
+            if d + hw < 0.0:
+                continue
+            marks[key].append(letter + tag if d - hw > 0.0 else letter.lower() + tag)
+    out: dict = collections.defaultdict(dict)
+    for (family, plant_set), m in marks.items():
+        out[family][plant_set] = " ".join(m) or "ok"
+    return dict(out)
+
+
 def _count(cells: dict) -> str:
     """'N of M cells (family n/m, ...)' for a :func:`goal_cells` result."""
     n_ok = sum(sum(v.values()) for v in cells.values())
@@ -151,6 +181,8 @@ def main() -> None:
     p.add_argument("--agent", action="append", required=True)
     p.add_argument("--add", type=Path, action="append", default=[], metavar="FOLDER",
                    help="another suite folder whose rows.csv joins (same seeds)")  # fmt: skip
+    p.add_argument("--cells", action="store_true",
+                   help="print the family x plant-set grid of what each cell misses")  # fmt: skip
     args = p.parse_args()
     paired_csv = args.folder / "paired.csv"  # absent when the suite ran no agent or table
     paired = _read(paired_csv) if paired_csv.exists() else []
@@ -209,6 +241,17 @@ def main() -> None:
         print(f"those {len(need)} cells by the seeds their weakest comparison needs to be "
               "significant at its measured mean and spread: "
               + ", ".join(f"{k}: {v}" for k, v in bins))  # fmt: skip
+        if args.cells:
+            grid = cell_grid(paired, agent, controllers)
+            plants = list(dict.fromkeys(p for v in grid.values() for p in v))
+            print("\n| family | " + " | ".join(plants) + " |")
+            print("|---" * (len(plants) + 1) + "|")
+            for f, v in grid.items():
+                print(f"| {f} | " + " | ".join(v.get(p, "") for p in plants) + " |")
+            print("\n(ok: significantly better on both than every controller; otherwise the "
+                  "controllers not beaten significantly, " + ", ".join(
+                      f"{k}={c}" for c, k in ABBREV.items() if c in controllers)
+                  + ", on e(rror) / o(penings); upper-case: significantly worse)\n")  # fmt: skip
         for significant, label in ((True, "significantly"), (False, "in the mean only")):
             fams = goal_families(numeric, agent, controllers, significant)
             ok = [f for f, v in fams.items() if v]

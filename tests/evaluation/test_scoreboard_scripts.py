@@ -357,3 +357,24 @@ def test_resolve_counts_takes_the_weakest_comparison_of_the_cells_better_in_the_
     need = goal_check.resolve_counts(paired, "agent:a", ["pid", "fuzzy_i"])
     assert set(need) == {("sine", "nominal")}
     assert need[("sine", "nominal")] == goal_check.seeds_to_resolve(-0.1, 0.15, 10) > 10
+
+
+def test_cell_grid_names_each_controller_and_metric_a_cell_misses() -> None:
+    """A cell is "ok" only when every comparison is significantly better; else each
+    controller letter with e/o, upper-case when significantly worse, lower-case unresolved."""
+    goal_check = _script("goal_check")
+
+    def row(plant_set, baseline, d_err, ci_err, d_open, ci_open):
+        return {"candidate": "agent:a", "baseline": baseline, "reference": "sine",
+                "plant_set": plant_set, "mean_abs_error_pct_diff": str(d_err),
+                "mean_abs_error_pct_diff_ci": str(ci_err), "openings_per_min_diff": str(d_open),
+                "openings_per_min_diff_ci": str(ci_open)}  # fmt: skip
+
+    paired = [
+        row("nominal", "pid", -0.1, 0.05, -5.0, 1.0),
+        row("nominal", "resistance_feedforward", -0.1, 0.05, -5.0, 1.0),
+        row("harsh", "pid", -0.1, 0.2, 3.0, 1.0),  # error unresolved, openings worse
+        row("harsh", "resistance_feedforward", 0.2, 0.1, -5.0, 6.0),  # worse; unresolved
+    ]
+    grid = goal_check.cell_grid(paired, "agent:a", ["pid", "resistance_feedforward"])
+    assert grid == {"sine": {"nominal": "ok", "harsh": "pe Po Re ro"}}
