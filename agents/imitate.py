@@ -434,7 +434,9 @@ def warm_up_critic(cfg, venv, policy, obs, rng) -> float:
     return loss, float(y.var(unbiased=False))
 
 
-def run_config(cfg: ImitationConfig, rows: list[dict[str, Any]]) -> dict[str, Any]:
+def run_config(
+    cfg: ImitationConfig, rows: list[dict[str, Any]], revision: str | None = None
+) -> dict[str, Any]:
     """``config.yaml`` of the run: the fields the agent loader reads of a training config
     (``algo``, the env and its options), the imitation config and the provenance."""
     import stable_baselines3
@@ -455,7 +457,7 @@ def run_config(cfg: ImitationConfig, rows: list[dict[str, Any]]) -> dict[str, An
         "_provenance": {
             "plant_version": _plant_version(cfg),
             "package_version": package_version(),
-            "git_revision": git_revision(),
+            "git_revision": git_revision() if revision is None else revision,
             "train_wall_s": round(sum(r["collect_s"] + r["fit_s"] for r in rows), 1),
             "samples": rows[-1]["samples"],
             "stable_baselines3": str(stable_baselines3.__version__),
@@ -467,6 +469,7 @@ def run_config(cfg: ImitationConfig, rows: list[dict[str, Any]]) -> dict[str, An
 
 def imitate(cfg: ImitationConfig) -> Path:
     """Run DAgger (BC if ``iterations`` is 1); returns the run folder."""
+    revision = git_revision()  # at the start: a long run can outlive a commit
     import gymnasium as gym
     import torch
     from gymnasium.vector import AutoresetMode
@@ -544,7 +547,8 @@ def imitate(cfg: ImitationConfig) -> Path:
 
     ys = np.concatenate(ys_all)
     save_model(model, run_dir / "model.zip")
-    write_text(run_dir / "config.yaml", yaml.safe_dump(run_config(cfg, rows), sort_keys=False))
+    config = run_config(cfg, rows, revision)
+    write_text(run_dir / "config.yaml", yaml.safe_dump(config, sort_keys=False))
     header = list(rows[0])
     write_text(
         run_dir / "imitation.csv",

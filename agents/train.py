@@ -432,6 +432,7 @@ def check_envs(cfg: TrainConfig) -> None:
 
 def train(cfg: TrainConfig) -> Path:
     """Run one training; returns the run folder."""
+    revision = git_revision()  # at the start: a long run can outlive a commit
     import stable_baselines3
     import torch
     from stable_baselines3 import PPO, SAC
@@ -606,7 +607,7 @@ def train(cfg: TrainConfig) -> Path:
     resolved["_provenance"] = {
         "plant_version": _plant_version(cfg),
         "package_version": package_version(),
-        "git_revision": git_revision(),
+        "git_revision": revision,
         "train_wall_s": round(wall, 1),
         "num_timesteps": int(model.num_timesteps),
         "stable_baselines3": str(stable_baselines3.__version__),

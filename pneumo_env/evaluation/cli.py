@@ -172,6 +172,7 @@ def main(argv: list[str] | None = None) -> int:
                            steps=args.steps, plant_version=args.plant_version,
                            hold_last=args.hold_last)  # fmt: skip
     started = time.time()
+    revision = git_revision()  # the tree that ran the episodes, not the one at the end
 
     def progress(done: int, total: int, job: Job) -> None:
         if not args.no_progress:
@@ -201,7 +202,7 @@ def main(argv: list[str] | None = None) -> int:
         "seeds": sorted({r["seed"] for r in rows}),
         "plant_version": args.plant_version,
         "package_version": package_version(),
-        "git_revision": git_revision(),
+        "git_revision": revision,
         "policies": described,
         "wall_time_s": round(time.time() - started, 1),
         "cpu_s": round(sum(r["cpu_s_per_seed"] for r in rows), 1),

@@ -115,6 +115,7 @@ def main(argv: list[str] | None = None) -> int:
     sections: list[str] = []
     keys = tuple(k for k, _ in tables.CYCLE_COLUMNS)
     started = time.time()
+    revision = git_revision()  # at the start: a long run can outlive a commit
 
     def cycle_section(title: str, stem: str, rows: list[dict[str, Any]], trs: dict) -> None:
         agg = tables.aggregate(rows, keys)
@@ -172,7 +173,7 @@ def main(argv: list[str] | None = None) -> int:
     text = "# Evaluation\n\n`" + command + "`\n\n" + "\n".join(sections)
     write_text(out / "table.md", text)
     record = {"argv": list(argv if argv is not None else sys.argv[1:]), "command": command,
-              "seeds": args.seeds, "git_revision": git_revision(),
+              "seeds": args.seeds, "git_revision": revision,
               "policies": [p.describe() for p in policies],
               "wall_time_s": time.time() - started}  # fmt: skip
     write_text(out / "run.json", json.dumps(record, indent=2, default=str))

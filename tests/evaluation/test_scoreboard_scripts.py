@@ -378,3 +378,24 @@ def test_cell_grid_names_each_controller_and_metric_a_cell_misses() -> None:
     ]
     grid = goal_check.cell_grid(paired, "agent:a", ["pid", "resistance_feedforward"])
     assert grid == {"sine": {"nominal": "ok", "harsh": "pe Po Re ro"}}
+
+
+def test_evaluate_records_the_revision_it_started_on(tmp_path, monkeypatch) -> None:
+    """A long run can outlive a commit: run.json names the tree the episodes ran on (the
+    revision read before the first job), not the one at the end."""
+    import pneumo_env.evaluation.cli as cli
+    import pneumo_env.evaluation.suite as suite
+
+    ran = []
+    run_jobs = suite.run_jobs
+
+    def jobs_then_commit(*args, **kwargs):
+        rows = run_jobs(*args, **kwargs)
+        ran.append(True)  # a commit lands while the episodes run
+        return rows
+
+    monkeypatch.setattr(suite, "run_jobs", jobs_then_commit)
+    monkeypatch.setattr(cli, "git_revision", lambda: "after" if ran else "before")
+    out = tmp_path / "a"
+    assert evaluate(["--policies", "pid", *SMALL, "--out", str(out)]) == 0
+    assert ran and json.loads((out / "run.json").read_text())["git_revision"] == "before"
