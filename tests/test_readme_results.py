@@ -73,3 +73,30 @@ def test_per_family_table_matches_the_scoreboard() -> None:
             e, o = means[(fam, name)]
             assert err == pytest.approx(e, abs=5e-3), (fam, name)
             assert ops == pytest.approx(o, abs=0.5), (fam, name)
+
+
+def test_forty_seed_claims_restate_their_scoreboard() -> None:
+    """The README's 40-seed bullet (goal cells, cells behind in the mean) restates
+    docs/scoreboard_seeds40 as scripts/goal_check.py counts it."""
+    import importlib.util
+
+    folder = ROOT / "docs" / "scoreboard_seeds40"
+    spec = importlib.util.spec_from_file_location("goal_check", ROOT / "scripts" / "goal_check.py")
+    goal_check = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(goal_check)
+    with open(folder / "paired.csv", newline="") as fh:
+        paired = list(csv.DictReader(fh))
+    with open(folder / "rows.csv", newline="") as fh:
+        assert {int(r["seed"]) for r in csv.DictReader(fh)} == set(range(1000, 1040))
+    controllers = ["pid", "fuzzy_i", "p_feedforward", "gain_scheduled", "resistance_feedforward"]
+    text = " ".join(README.read_text(encoding="utf-8").split())
+    m = re.search(r"rises to \*\*(\d+) of 64 cells\*\* for `v1_dagger_polish_ppo` \(\d+ at 10 "
+                  r"seeds\) and (\d+) for `v1_dagger_anchor_ppo`.*?\*\*(\d+) and (\d+) cells stay "
+                  r"behind a controller in the mean\*\*", text)  # fmt: skip
+    assert m, "the 40-seed bullet was not found"
+    for i, name in enumerate(("v1_dagger_polish_ppo", "v1_dagger_anchor_ppo")):
+        agent = _policy(f"agent `{name}`")
+        met = goal_check.goal_cells(paired, agent, controllers)
+        mean = goal_check.goal_cells(paired, agent, controllers, significant=False)
+        assert int(m.group(1 + i)) == sum(sum(v.values()) for v in met.values()), name
+        assert int(m.group(3 + i)) == 64 - sum(sum(v.values()) for v in mean.values()), name
