@@ -17,6 +17,11 @@ what more seeds could decide); then the same per family, all its plant sets pool
 (:func:`goal_families`). Then the agent's mean error / openings per minute per family
 next to the best controller value of each metric in that family.
 
+Also printed: the cells better in the mean binned by the seeds their weakest comparison would
+need to be significant at its measured mean and spread (:func:`seeds_to_resolve`; a power
+reading, e.g. to plan a run on more TEST seeds, 1010 onwards). ``--cells`` adds the family x
+plant-set grid of what each cell misses (:func:`cell_grid`).
+
 ``--add FOLDER`` joins another suite folder's rows (the same seeds, e.g. the oracle's own
 TEST run); a checked policy with no rows in ``paired.csv`` (any policy, e.g. the oracle; a
 folder without ``paired.csv``, from a run of controllers and oracles only, has none) is
@@ -110,7 +115,7 @@ def seeds_to_resolve(diff: float, half_width: float, n: int, cap: int = 10_000) 
     if diff == 0.0 or n < 2:
         return cap
     s = half_width * np.sqrt(n) / t_quantile(0.95, n - 1)
-    m = np.arange(n + 1, cap)
+    m = np.arange(n + 1, min(cap, _T95.size))
     ok = np.flatnonzero(_T95[m - 1] * s / np.sqrt(m) < abs(diff))
     return int(m[ok[0]]) if ok.size else cap
 
