@@ -16,7 +16,7 @@ already present, or a different episode set, is refused.
 ``--add-seeds`` merges more seeds instead: the rows of another folder for the same policies on
 the same references, plant sets and steps but other seeds (e.g. TEST seeds 1010-1039 beside
 the scoreboard's 1000-1009, for more power per cell). Only the other folder's rows of this
-folder's policies are taken (its other policies are ignored, and named); a policy missing there,
+folder's policies are taken (its other policies are ignored, and counted); a policy missing there,
 a seed both folders ran, or another set of cells is refused. Each policy then has the union of
 the seeds; the paired comparisons pair on (plant set, seed) as before.
 """
