@@ -46,12 +46,19 @@ from typing import Any
 import numpy as np
 import yaml
 
-from agents.train import _plant_version, apply_overrides, save_model
+from agents.train import _plant_version, apply_overrides, make_env, save_model
 from pneumo_env.cliutil import ArgumentParser, cli_main, user_input
 from pneumo_env.files import ensure_writable_dir, write_text
 from pneumo_env.loading import from_mapping, read_mapping
 from pneumo_env.provenance import git_revision, package_version
-from pneumo_env.validation import check_bool, check_choice, check_int, check_range, check_str
+from pneumo_env.validation import (
+    check_bool,
+    check_choice,
+    check_int,
+    check_mapping,
+    check_range,
+    check_str,
+)  # fmt: skip
 
 LOSSES = {"mse": "mse_loss", "l1": "l1_loss"}
 """Regression losses of :attr:`ImitationConfig.loss`: name -> ``torch.nn.functional`` loss."""
@@ -118,6 +125,16 @@ class ImitationConfig:
     ~380 training plants, not to recognise a plant (R^2 on new data below 0 for all but the
     coils), and the students scored as without it (``docs/agents.md``, "Which parameters
     matter, and which the students can identify")."""
+    residual: dict[str, Any] | None = None
+    """Imitate as a residual agent (:class:`agents.residual.ResidualConfig` fields, e.g.
+    ``{base: resistance_feedforward, scale: 2.0}``): the student observes the env's
+    observation with the base controller's duty appended and outputs the correction, its
+    label is ``clip((u_oracle − u_base) / scale, −1, 1)`` and, where it drives, the applied
+    duty is ``clip(u_base + scale · a, −1, 1)`` (:class:`agents.residual.BatchedResidual`).
+    ``scale: 2`` lets the student represent every oracle duty. The saved run is an ordinary
+    residual agent (its ``config.yaml`` carries the frozen base config), so the loader, the
+    suite and ``agents.train`` (``init_from`` with the same ``residual``) read it like one
+    trained by RL. None: the plain student."""
     value_warmup_steps: int = 0
     """After the last iteration: env steps per env of the student alone whose discounted
     returns (``gamma``) the PPO critic is regressed onto, so that RL fine-tuning
@@ -152,6 +169,11 @@ class ImitationConfig:
             from agents.features import FeatureConfig
 
             FeatureConfig.from_dict(self.features)  # validates
+        if self.residual is not None:
+            from agents.residual import ResidualConfig
+
+            check_mapping(o, "residual", self.residual)
+            ResidualConfig.from_dict(self.residual)  # validates
         for name in ("name", "env_id", "out_dir"):
             check_str(o, name, getattr(self, name))
 
@@ -179,6 +201,9 @@ def check_env(cfg: ImitationConfig) -> None:
 
     with user_input("ImitationConfig.env_id/env_kwargs", (gym.error.Error,)):
         gym.make(cfg.env_id, **cfg.env_kwargs).close()
+    if cfg.residual is not None:  # the base controller must be able to read the env
+        with user_input("ImitationConfig.residual"):
+            make_env(cfg.env_id, cfg.env_kwargs, cfg.residual).close()
     with user_input("ImitationConfig.oracle"):
         make_oracle(cfg)
 
@@ -190,11 +215,11 @@ def make_oracle(cfg: ImitationConfig) -> Any:
 
 
 def make_student(cfg: ImitationConfig) -> Any:
-    """An untrained PPO model on one env of the run (its policy is the student)."""
-    import gymnasium as gym
+    """An untrained PPO model on one env of the run (its policy is the student; a residual
+    student's env is the residual wrapper, whose observation has the base duty appended)."""
     from stable_baselines3 import PPO
 
-    env = gym.make(cfg.env_id, **cfg.env_kwargs)
+    env = make_env(cfg.env_id, cfg.env_kwargs, cfg.residual)
     kwargs = dict(cfg.policy_kwargs)
     if cfg.features is not None:
         from agents.features import features_policy_kwargs
@@ -230,7 +255,7 @@ def parameter_labels(venv) -> np.ndarray:
     return np.array(rows, dtype=np.float64)
 
 
-def collect(venv, expert, student, obs, info, beta, rng, steps, labels=False):
+def collect(venv, expert, student, obs, info, beta, rng, steps, labels=False, residual=None):
     """``steps`` steps of the beta-mixture of ``expert`` and ``student`` on ``venv``.
 
     Args:
@@ -240,6 +265,9 @@ def collect(venv, expert, student, obs, info, beta, rng, steps, labels=False):
         student: ``student(obs) -> (n, 1) actions``; it drives each env at each step with
             probability ``1 - beta``.
         labels: also record each observation's episode parameters (:func:`parameter_labels`).
+        residual: None, or an :class:`agents.residual.BatchedResidual` (whose base has seen
+            every step of ``venv`` so far): the student then observes and outputs the
+            residual form, and the recorded pairs are (augmented observation, residual label).
 
     Returns:
         The observations and the expert's actions (flattened over steps and envs), the new
@@ -248,7 +276,8 @@ def collect(venv, expert, student, obs, info, beta, rng, steps, labels=False):
         unless ``labels``).
     """
     n = venv.num_envs
-    xs = np.empty((steps, n, obs.shape[1]), dtype=np.float32)
+    width = obs.shape[1] + (0 if residual is None else residual.extra_inputs)
+    xs = np.empty((steps, n, width), dtype=np.float32)
     ys = np.empty((steps, n), dtype=np.float32)
     ps = np.empty((steps, n, len(PARAMETER_LABELS))) if labels else None
     current = parameter_labels(venv) if labels else None
@@ -261,14 +290,21 @@ def collect(venv, expert, student, obs, info, beta, rng, steps, labels=False):
         reference = obs[:, ref_col].astype(np.float64)  # the reference of this step
         act, _ = expert.predict(obs, None, starts, True)
         act = np.array(act, dtype=np.float64).reshape(n, 1)
-        xs[k], ys[k] = obs, act[:, 0]
+        if residual is None:
+            x, ys[k] = obs, act[:, 0]
+        else:  # the oracle's duty as the residual that reproduces it on this step's base
+            x, ys[k] = residual.observe(obs), residual.label(act)[:, 0]
+        xs[k] = x
         if labels:
             ps[k] = current  # the parameters of the episode ``obs`` belongs to
         own = rng.random(n) >= beta  # the rows the student drives this step
         if own.any():
-            act[own, 0] = student(obs[own])[:, 0]
+            a = student(x[own])
+            act[own, 0] = (a if residual is None else residual.apply(a, own))[:, 0]
         obs, _, terminated, truncated, info = venv.step(act.astype(np.float32))
         starts = terminated | truncated
+        if residual is not None:
+            residual.ended(starts)
         if labels and starts.any():  # same-step autoreset: ``obs`` is the new episode's
             current = parameter_labels(venv)
         if observe is not None:
@@ -279,7 +315,7 @@ def collect(venv, expert, student, obs, info, beta, rng, steps, labels=False):
             o = info["openings"]
             student_open += float((o["supply"] + o["exhaust"])[own].sum())
             student_steps += int(own.sum())
-    flat = (xs.reshape(-1, obs.shape[1]), ys.reshape(-1))
+    flat = (xs.reshape(-1, width), ys.reshape(-1))
     flat_ps = None if ps is None else ps.reshape(-1, ps.shape[2])
     return (*flat, obs, info, (student_err, student_open, student_steps), flat_ps)
 
@@ -400,34 +436,40 @@ def fit(policy, xs, ys, cfg, rng, head=None, labels=None) -> float:
     return regress(params, predict, x, y, cfg, rng, cfg.loss, weight, extra)
 
 
-def warm_up_critic(cfg, venv, policy, obs, rng) -> float:
+def warm_up_critic(cfg, venv, policy, obs, rng, residual=None) -> float:
     """Regress the critic onto the discounted returns of the student's own rollout.
 
     Returns are summed backwards over ``value_warmup_steps`` steps; the last
     ``5 / (1 - gamma)`` steps (whose return is cut off by the end of the segment) and the
     episode boundaries (an episode's return stops at its end) are handled by discarding that
     tail and restarting the sum at every done. Returns the last epoch's mean loss and the
-    returns' variance (the loss of the best constant critic).
+    returns' variance (the loss of the best constant critic). ``residual``: as in
+    :func:`collect` (the critic then reads the augmented observation).
     """
     import torch
 
     steps, n = cfg.value_warmup_steps, cfg.n_envs
-    xs = np.empty((steps, n, obs.shape[1]), dtype=np.float32)
+    width = obs.shape[1] + (0 if residual is None else residual.extra_inputs)
+    xs = np.empty((steps, n, width), dtype=np.float32)
     rewards = np.empty((steps, n))
     dones = np.empty((steps, n), dtype=np.bool_)
     for k in range(steps):
-        xs[k] = obs
-        obs, rewards[k], terminated, truncated, _ = venv.step(
-            student_actions(policy, obs).astype(np.float32)
-        )
+        x = obs if residual is None else residual.observe(obs)
+        xs[k] = x
+        act = student_actions(policy, x)
+        if residual is not None:
+            act = residual.apply(act)
+        obs, rewards[k], terminated, truncated, _ = venv.step(act.astype(np.float32))
         dones[k] = terminated | truncated
+        if residual is not None:
+            residual.ended(dones[k])
     returns = np.zeros((steps, n))
     running = np.zeros(n)
     for k in range(steps - 1, -1, -1):
         running = rewards[k] + cfg.gamma * running * ~dones[k]
         returns[k] = running
     keep = max(1, steps - int(5 / (1 - cfg.gamma)))
-    x = torch.as_tensor(xs[:keep].reshape(-1, obs.shape[1]))
+    x = torch.as_tensor(xs[:keep].reshape(-1, width))
     y = torch.as_tensor(returns[:keep].reshape(-1, 1), dtype=torch.float32)
     params = list(policy.mlp_extractor.value_net.parameters()) + list(policy.value_net.parameters())
     loss = regress(params, policy.predict_values, x, y, cfg, rng)
@@ -450,7 +492,7 @@ def run_config(
         "eval_env_id": cfg.env_id,
         "eval_env_kwargs": cfg.env_kwargs,
         "normalize_obs": False,
-        "residual": None,
+        "residual": cfg.residual,
         "seed": cfg.seed,
         "policy_kwargs": cfg.policy_kwargs,
         "imitation": dataclasses.asdict(cfg),
@@ -476,6 +518,11 @@ def imitate(cfg: ImitationConfig) -> Path:
 
     import pneumo_env  # noqa: F401  (registers the IDs)
 
+    residual = None
+    if cfg.residual is not None:  # train on, and record, every field of the base's config
+        from agents.residual import ResidualConfig
+
+        cfg = dataclasses.replace(cfg, residual=ResidualConfig.from_dict(cfg.residual).frozen())
     run_dir = ensure_writable_dir(Path(cfg.out_dir) / cfg.name, "run folder")
     torch.manual_seed(cfg.seed)
     torch.set_num_threads(1)
@@ -491,6 +538,10 @@ def imitate(cfg: ImitationConfig) -> Path:
     oracle.bind(venv)
     oracle.reset()
     oracle.observe(venv, info)
+    if cfg.residual is not None:
+        from agents.residual import BatchedResidual, ResidualConfig
+
+        residual = BatchedResidual(ResidualConfig.from_dict(cfg.residual), venv)
 
     xs_all: list[np.ndarray] = []
     ys_all: list[np.ndarray] = []
@@ -503,7 +554,7 @@ def imitate(cfg: ImitationConfig) -> Path:
         beta = cfg.beta_decay**it
         xs, ys, obs, info, (err, opens, own), ps = collect(
             venv, oracle, lambda o: student_actions(policy, o), obs, info, beta, rng,
-            cfg.steps_per_iteration, labels=head is not None,
+            cfg.steps_per_iteration, labels=head is not None, residual=residual,
         )  # fmt: skip
         xs_all.append(xs)
         ys_all.append(ys)
@@ -539,7 +590,7 @@ def imitate(cfg: ImitationConfig) -> Path:
                            for k, v in row.items()), flush=True)  # fmt: skip
     value_loss = return_variance = None
     if cfg.value_warmup_steps:
-        value_loss, return_variance = warm_up_critic(cfg, venv, policy, obs, rng)
+        value_loss, return_variance = warm_up_critic(cfg, venv, policy, obs, rng, residual)
         if cfg.progress:
             print(f"critic warm-up: loss={value_loss:.4g} (returns' variance "
                   f"{return_variance:.4g})", flush=True)  # fmt: skip

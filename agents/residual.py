@@ -170,6 +170,57 @@ class ResidualWrapper(gym.Wrapper, gym.utils.RecordConstructorArgs):
         return self._observe(obs, False), reward, terminated, truncated, info
 
 
+class BatchedResidual:
+    """The residual composition on a batch of envs stepped together, for imitation
+    (:mod:`agents.imitate`): the expert's duty becomes the residual label, the student's
+    residual becomes a duty.
+
+    Args:
+        config: the :class:`ResidualConfig`.
+        env: the vector env (its ``observation_layout`` and PWM period bind the base).
+
+    Per step, in order: :meth:`observe` on the step's raw observation (the base controller
+    computes its duty, as :class:`ResidualWrapper` does), then :meth:`label` / :meth:`apply`
+    (which use that duty), then, after the env's step, :meth:`ended` with its dones (so the
+    base starts those rows afresh on the next observation, the first of a new episode).
+    With ``scale = 2`` every duty in [−1, 1] is a residual in [−1, 1] away from every base
+    duty, so ``apply(label(u)) == u`` (to float32): the student can represent its teacher.
+    """
+
+    def __init__(self, config: ResidualConfig, env: Any) -> None:
+        self.config = config
+        self.base = config.make_base().bind(env)
+        self._layout = getattr(env, "unwrapped", env).observation_layout
+        self.extra_inputs = 1 + (1 + self._layout.history if config.error_gain > 0 else 0)
+        """Entries :func:`augment` appends to the env's observation."""
+        self._u_base: np.ndarray | None = None
+        self._starts: np.ndarray | None = None  # None: the first batch starts every row
+
+    def observe(self, obs: np.ndarray) -> np.ndarray:
+        """The agent's observations (:func:`augment`) of the raw ``obs`` (n, obs_dim)."""
+        starts = np.ones(len(obs), np.bool_) if self._starts is None else self._starts
+        u_base, _ = self.base.predict(obs, None, starts, True)
+        self._u_base = np.asarray(u_base, dtype=np.float64).reshape(len(obs), 1)
+        self._starts = np.zeros(len(obs), np.bool_)
+        return augment(obs, self._u_base, self._layout, self.config.error_gain)
+
+    def ended(self, dones: np.ndarray) -> None:
+        """The rows whose episode ended at this step (same-step autoreset: their next
+        observation is a new episode's first)."""
+        self._starts = np.asarray(dones, dtype=np.bool_).copy()
+
+    def label(self, duty: np.ndarray) -> np.ndarray:
+        """(n, 1) residual actions ``clip((duty − u_base) / scale, −1, 1)``."""
+        a = (np.asarray(duty, dtype=np.float64).reshape(-1, 1) - self._u_base) / self.config.scale
+        return np.clip(a, -1.0, 1.0)
+
+    def apply(self, action: np.ndarray, rows: np.ndarray | None = None) -> np.ndarray:
+        """(m, 1) duties of the residual ``action`` (m, 1) on the rows ``rows`` (bool mask;
+        None: all) of this step's batch (:func:`combine`)."""
+        u_base = self._u_base if rows is None else self._u_base[rows]
+        return combine(u_base, np.asarray(action).reshape(-1, 1), self.config.scale)
+
+
 class ResidualPolicy:
     """A trained residual agent plus its base controller, as one harness policy.
 
