@@ -1,5 +1,7 @@
 """Behaviour cloning / DAgger from the oracle (agents/imitate.py)."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 import yaml
@@ -283,3 +285,102 @@ def test_dagger_with_parameter_head_saves_an_ordinary_agent(tmp_path):
     }
     assert not all(torch.equal(keys["aux"][k], keys["plain"][k]) for k in keys["aux"])
     np.testing.assert_array_equal(_rollout(run), _rollout(run))
+
+
+RESIDUAL_ENV = {"episode_steps": 60, "max_episode_steps": 60, "history": 2,
+                "include_coil_resistance": True}  # fmt: skip
+
+
+def test_residual_labels_make_the_oracle_drive_as_without_them():
+    """With the oracle driving (beta = 1), collecting in the residual form (scale 2) visits
+    the same states as the plain form over 100 steps with an episode end (same raw
+    observations, 1e-5) and records labels that the residual composition turns back into
+    the oracle's duties (1e-5); the student's inputs are the raw observation plus the base
+    duty, which is the resistance feedforward's on that observation."""
+    import gymnasium as gym
+    from gymnasium.vector import AutoresetMode
+
+    from agents.imitate import collect, make_oracle
+    from agents.residual import BatchedResidual, ResidualConfig
+
+    cfg = _config(Path("."), "x", env_kwargs=RESIDUAL_ENV)
+    out = {}
+    for form in ("plain", "residual"):
+        venv = gym.make_vec(cfg.env_id, num_envs=3, autoreset_mode=AutoresetMode.SAME_STEP,
+                            **RESIDUAL_ENV).unwrapped  # fmt: skip
+        obs, info = venv.reset(seed=[5, 6, 7])
+        oracle = make_oracle(cfg).bind(venv)
+        oracle.reset()
+        oracle.observe(venv, info)
+        res = None
+        if form == "residual":
+            res = BatchedResidual(ResidualConfig(base="resistance_feedforward", scale=2.0), venv)
+        xs, ys, *_ = collect(venv, oracle, None, obs, info, 1.0, np.random.default_rng(0), 100,
+                             residual=res)  # fmt: skip
+        out[form] = (xs, ys)
+        venv.close()
+    (xp, yp), (xr, yr) = out["plain"], out["residual"]
+    assert xr.shape == (300, xp.shape[1] + 1)
+    np.testing.assert_allclose(xr[:, : xp.shape[1]], xp, atol=1e-5)
+    duty = np.clip(xr[:, -1] + 2.0 * yr, -1.0, 1.0)
+    np.testing.assert_allclose(duty, yp, atol=1e-5)
+    assert np.abs(yp).max() > 0.1 and np.abs(xr[:, -1]).max() > 0.1  # both move the valves
+    rff = make_policy_on(RESIDUAL_ENV)
+    np.testing.assert_allclose(rff.predict(xp[:1], None, np.array([True]))[0][0, 0],
+                               xr[0, -1], atol=1e-6)  # fmt: skip
+
+
+def make_policy_on(env_kwargs):
+    import gymnasium as gym
+
+    from baselines import make_policy
+
+    return make_policy("resistance_feedforward", None).bind(
+        gym.make("PneumoActuatorRandomized-v1", **env_kwargs)
+    )
+
+
+@pytest.mark.slow
+def test_residual_student_saves_loads_as_a_residual_agent_and_fine_tunes(tmp_path):
+    """A short residual DAgger run (resistance feedforward, scale 2, with the critic warm-up)
+    saves an agent the standard loader reads as a residual agent with the base's frozen
+    config, reproduces its actions on reload and from a second run with the same seed, and
+    agents.train continues it with the same residual (init_from)."""
+    from agents.policy import load_agent
+    from agents.train import TrainConfig, train
+
+    residual = {"base": "resistance_feedforward", "scale": 2.0}
+    fields = {"env_kwargs": RESIDUAL_ENV, "residual": residual, "value_warmup_steps": 200,
+              "features": {"error_gain": 100.0}}  # fmt: skip
+    run = imitate(_config(tmp_path, "res", **fields))
+    twin = imitate(_config(tmp_path, "res_twin", **fields))
+    cfg = yaml.safe_load((run / "config.yaml").read_text())
+    assert cfg["residual"]["base"] == "resistance_feedforward"
+    assert "feedforward_scale" in cfg["residual"]["base_config"]
+    assert load_agent(str(run))._residual is not None
+    np.testing.assert_array_equal(_rollout(run), _rollout(run))
+    np.testing.assert_array_equal(_rollout(run), _rollout(twin))
+    tuned = train(TrainConfig(
+        name="ft", env_kwargs=RESIDUAL_ENV, eval_env_kwargs=RESIDUAL_ENV, n_envs=2,
+        total_timesteps=128, eval_every=128, eval_seeds=[20_000], checkpoint_every=0,
+        algo_kwargs={"n_steps": 64, "batch_size": 64, "n_epochs": 1}, residual=residual,
+        policy_kwargs={"net_arch": [32, 32]}, init_from=str(run / "model.zip"),
+        out_dir=str(tmp_path), progress_bar=False,
+    ))  # fmt: skip
+    assert _rollout(tuned).shape == (40, 1)
+
+
+def test_residual_config_is_checked_before_any_data(tmp_path):
+    """A bad residual field names itself; a base that needs the coil resistance on an env
+    without it fails in check_env, before collection."""
+    from agents.imitate import check_env
+
+    with pytest.raises(ValueError, match="scale"):
+        _config(tmp_path, "x", residual={"base": "pid", "scale": 0.0})
+    with pytest.raises(ValueError, match="base"):
+        _config(tmp_path, "x", residual={"base": "oracle"})
+    with pytest.raises(ValueError, match="residual"):
+        _config(tmp_path, "x", residual=["pid"])
+    cfg = _config(tmp_path, "x", residual={"base": "resistance_feedforward", "scale": 2.0})
+    with pytest.raises(ValueError, match="include_coil_resistance"):
+        check_env(cfg)

@@ -238,3 +238,65 @@ def test_merge_keeps_shared_baseline_rows_once_and_rejects_disagreeing_ones(tmp_
     c = folder("c", [row("pid", 0, "randomised", 0.5)])
     with pytest.raises(ValueError, match="differs"):
         merge([a, c], tmp_path / "out2")
+
+
+def test_batched_residual_label_and_apply_reproduce_any_duty_at_scale_two():
+    """At scale 2 every duty in [-1, 1] is a residual in [-1, 1] away from every base duty:
+    apply(label(u)) == u to float32 rounding (1e-6), including the corners u = ±1 from
+    u_base = ∓1. At scale 0.5 a duty further than 0.5 from the base is clipped to the
+    nearest reachable one, u_base ± 0.5 (the student's reachable set)."""
+    from agents.residual import BatchedResidual
+
+    venv = gym.make_vec("PneumoActuatorRandomized-v1", num_envs=5, **KW).unwrapped
+    obs, _ = venv.reset(seed=[1, 2, 3, 4, 5])
+    res = BatchedResidual(ResidualConfig(base="resistance_feedforward", scale=2.0), venv)
+    x = res.observe(obs)
+    assert x.shape == (5, obs.shape[1] + res.extra_inputs)
+    u_base = x[:, obs.shape[1]].astype(np.float64)
+    res._u_base = np.array([[-1.0], [1.0], [0.3], [0.0], [-0.2]])  # corners and inner points
+    duty = np.array([[1.0], [-1.0], [-0.7], [0.25], [0.9]])
+    np.testing.assert_allclose(res.apply(res.label(duty)), duty, atol=1e-6)
+    assert np.all(np.abs(res.label(duty)) <= 1.0)
+    half = BatchedResidual(ResidualConfig(base="resistance_feedforward", scale=0.5), venv)
+    half._u_base = np.array([[0.0], [0.0], [0.0], [0.0], [0.0]])
+    far = np.array([[1.0], [-1.0], [0.2], [0.6], [-0.45]])
+    np.testing.assert_allclose(half.apply(half.label(far)), [[0.5], [-0.5], [0.2], [0.5], [-0.45]],
+                               atol=1e-6)  # fmt: skip
+    assert np.all(np.isfinite(u_base)) and np.all(np.abs(u_base) <= 1.0)
+    venv.close()
+
+
+def test_batched_residual_matches_the_wrapper_step_for_step_across_episode_ends():
+    """Three envs stepped as one native vector env through :class:`BatchedResidual` observe
+    exactly what three :class:`ResidualWrapper` envs with the same seeds observe, for the
+    same residual actions, over 50 steps of 20-step episodes (two same-step autoresets
+    each): the base controller (PID, whose integrator and previous error are memory) starts
+    each new episode afresh in both (1e-6)."""
+    from gymnasium.vector import AutoresetMode
+
+    from agents.residual import BatchedResidual
+
+    kw = {**KW, "episode_steps": 20, "max_episode_steps": 20}
+    config = ResidualConfig(base="pid", scale=0.3)
+    venv = gym.make_vec("PneumoActuatorRandomized-v1", num_envs=3,
+                        autoreset_mode=AutoresetMode.SAME_STEP, **kw).unwrapped  # fmt: skip
+    obs, _ = venv.reset(seed=[11, 12, 13])
+    res = BatchedResidual(config, venv)
+    singles = [ResidualWrapper(gym.make("PneumoActuatorRandomized-v1", **kw), config)
+               for _ in range(3)]  # fmt: skip
+    single_obs = [env.reset(seed=11 + i)[0] for i, env in enumerate(singles)]
+    rng = np.random.default_rng(0)
+    ends = 0
+    for _ in range(50):
+        x = res.observe(obs)
+        np.testing.assert_allclose(x, np.array(single_obs), atol=1e-6)
+        a = rng.uniform(-1.0, 1.0, (3, 1)).astype(np.float32)  # as the wrapper receives it
+        obs, _, term, trunc, _ = venv.step(res.apply(a))
+        res.ended(term | trunc)
+        ends += int((term | trunc).sum())
+        for i, env in enumerate(singles):
+            single_obs[i], _, t, tr, _ = env.step(a[i])
+            if t or tr:
+                single_obs[i], _ = env.reset()
+    assert ends == 6
+    venv.close()
