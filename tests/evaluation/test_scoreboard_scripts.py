@@ -399,3 +399,54 @@ def test_evaluate_records_the_revision_it_started_on(tmp_path, monkeypatch) -> N
     out = tmp_path / "a"
     assert evaluate(["--policies", "pid", *SMALL, "--out", str(out)]) == 0
     assert ran and json.loads((out / "run.json").read_text())["git_revision"] == "before"
+
+
+def _gap_rows(path: Path, rows: list[tuple[str, str, int, float, float]]) -> None:
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["policy", "reference", "plant_set", "seed", "mean_abs_error_pct",
+                    "openings_per_min"])  # fmt: skip
+        for pol, ps, seed, e, o in rows:
+            w.writerow([pol, "driving_smooth", ps, seed, e, o])
+        w.writerow(["agent", "sine", "nominal", 1, 9.0, 9.0])  # another family: ignored
+
+
+def test_oracle_gap_shares_and_their_bootstrap_interval(tmp_path, capsys) -> None:
+    """Base 1.0 / 400, oracle 0.5 / 200 in every cell; the agent 0.75 / 300 on nominal and
+    0.55 / 220 and 0.95 / 380 on the two default seeds: its shares are exactly
+    (1 − mean) / 0.5 = 50 % (error (0.75 + 0.55 + 0.95) / 3 = 0.75; openings 300). The
+    resamples keep each plant set's seed count, so the nominal cell is always in and a
+    resample's share is one of three values: both default draws 0.55 (error 0.617: 76.7 %),
+    one of each (50 %), both 0.95 (0.883: 23.3 %), with probabilities 1/4, 1/2, 1/4 (±3 %
+    of 4000 draws); the interval brackets the estimate. The same seed gives the same
+    resamples; a policy missing a cell is left out."""
+    oracle_gap = _script("oracle_gap")
+    rows = []
+    for ps, seed in (("nominal", 1), ("default", 1), ("default", 2)):
+        rows += [("fuzzy_i", ps, seed, 1.0, 400.0), ("oracle", ps, seed, 0.5, 200.0)]
+    rows += [("agent", "nominal", 1, 0.75, 300.0), ("agent", "default", 1, 0.55, 220.0),
+             ("agent", "default", 2, 0.95, 380.0),
+             ("partial", "nominal", 1, 0.6, 250.0)]  # fmt: skip
+    path = tmp_path / "rows.csv"
+    _gap_rows(path, rows)
+    by = oracle_gap.read_cells([str(path)], "driving_smooth")
+    cells = sorted({(ps, s) for (pol, ps, s) in by if pol == "oracle"})
+    arrays = oracle_gap.policy_arrays(by, cells)
+    assert set(arrays) == {"fuzzy_i", "oracle", "agent"}
+    shares = oracle_gap.gap_shares(arrays["agent"], arrays["fuzzy_i"], arrays["oracle"])
+    np.testing.assert_allclose(shares, [50.0, 50.0], atol=1e-9)
+    groups = [ps for ps, _ in cells]
+    bs = oracle_gap.bootstrap_shares(arrays["agent"], arrays["fuzzy_i"], arrays["oracle"],
+                                     groups, 4000, 3)  # fmt: skip
+    lo, hi = np.percentile(bs, [2.5, 97.5], axis=0)
+    assert np.all(lo < shares) and np.all(shares < hi)
+    values, counts = np.unique(np.round(bs[:, 0], 6), return_counts=True)
+    np.testing.assert_allclose(values, [23.3333, 50.0, 76.6667], atol=1e-3)
+    np.testing.assert_allclose(counts / 4000, [0.25, 0.5, 0.25], atol=0.03)
+    np.testing.assert_allclose(bs[:, 0], bs[:, 1], atol=1e-9)  # both metrics move together here
+    again = oracle_gap.bootstrap_shares(arrays["agent"], arrays["fuzzy_i"], arrays["oracle"],
+                                        groups, 4000, 3)  # fmt: skip
+    np.testing.assert_array_equal(bs, again)
+    oracle_gap.main([str(path), "--bootstrap", "500", "--seed", "1"])
+    out = capsys.readouterr().out
+    assert "| agent | 0.750 | 300 | 50 % | 50 % |" in out and "partial" not in out
