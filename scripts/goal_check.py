@@ -81,14 +81,15 @@ def goal_families(
     ``significant`` asks its 95 % interval to lie below zero, else only its mean. A family
     where a controller shares no episode with the agent is False. The suite's cells split a
     family by plant set; this is the same comparison over the family's 8 × 10 episodes, the
-    issue's "beats every controller on the test split" read per family."""
+    issue's "beats every controller on the test split" read per family. With no
+    ``controllers`` every family is False (nothing was beaten)."""
     by: dict = collections.defaultdict(dict)
     for r in rows:
         by[(r["reference"], r["policy"])][(r["plant_set"], r["seed"])] = r
     out = {}
     for family in dict.fromkeys(r["reference"] for r in rows if r["policy"] == agent):
         mine = by[(family, agent)]
-        ok = True
+        ok = bool(controllers)
         for c in controllers:
             theirs = by.get((family, c), {})
             keys = [k for k in mine if k in theirs]
@@ -204,6 +205,9 @@ def main() -> None:
             if not r["policy"].startswith(LEARNED) and r["policy"] not in args.agent
         )
     )  # fmt: skip
+    if not controllers:
+        p.error(f"the rows of {args.folder} have no controller to compare with; --add the "
+                "folder that has the controllers' rows on the same cells")  # fmt: skip
     numeric = [
         {**r, "seed": int(r["seed"]), ERROR: float(r[ERROR]), OPENINGS: float(r[OPENINGS])}
         for r in rows

@@ -243,6 +243,25 @@ def test_goal_families_pools_a_family_over_its_plant_sets() -> None:
     noisy[1]["openings_per_min"] += 20.0  # the agent's row of (a, 0)
     assert goal_check.goal_families(noisy, "agent:x", ["pid"]) == {"sine": False}
     assert goal_check.goal_families(noisy, "agent:x", ["pid"], significant=False) == {"sine": True}
+    # no controller: nothing was beaten (not a vacuous "every controller")
+    assert goal_check.goal_families(rows, "agent:x", []) == {"sine": False, "chirp": False}
+
+
+def test_goal_check_refuses_rows_without_a_controller(tmp_path, monkeypatch, capsys) -> None:
+    """A folder of agent rows only is an error naming the cure (--add the controllers'
+    folder), not a table of vacuous wins."""
+    goal_check = _script("goal_check")
+    folder = tmp_path / "only_agent"
+    folder.mkdir()
+    with open(folder / "rows.csv", "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["policy", "reference", "plant_set", "seed", "mean_abs_error_pct",
+                    "openings_per_min"])  # fmt: skip
+        w.writerow(["agent:x", "sine", "nominal", 1000, 0.5, 300.0])
+    monkeypatch.setattr("sys.argv", ["goal_check.py", str(folder), "--agent", "agent:x"])
+    with pytest.raises(SystemExit):
+        goal_check.main()
+    assert "no controller to compare with; --add" in capsys.readouterr().err
 
 
 def test_pulse_stats_counts_pulses_flips_and_hold_openings() -> None:
