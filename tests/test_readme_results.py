@@ -100,3 +100,35 @@ def test_forty_seed_claims_restate_their_scoreboard() -> None:
         mean = goal_check.goal_cells(paired, agent, controllers, significant=False)
         assert int(m.group(1 + i)) == sum(sum(v.values()) for v in met.values()), name
         assert int(m.group(3 + i)) == 64 - sum(sum(v.values()) for v in mean.values()), name
+
+
+def test_goal_two_at_forty_seeds_restates_oracle_gap() -> None:
+    """The README's 40-seed goal-2 bullet (shares of the fuzzy-I–oracle gap on
+    driving_smooth and their bootstrap intervals) restates scripts/oracle_gap.py on the
+    committed rows, seed 0, 2000 resamples."""
+    import importlib.util
+
+    import numpy as np
+
+    spec = importlib.util.spec_from_file_location("oracle_gap", ROOT / "scripts" / "oracle_gap.py")
+    oracle_gap = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(oracle_gap)
+    docs = ROOT / "docs"
+    paths = [str(docs / f / "rows.csv") for f in
+             ("scoreboard_oracle", "scoreboard_oracle_seeds40", "scoreboard_seeds40")]  # fmt: skip
+    by = oracle_gap.read_cells(paths, "driving_smooth")
+    cells = sorted({(ps, s) for (pol, ps, s) in by if pol == "oracle"})
+    assert len(cells) == 80
+    arrays = oracle_gap.policy_arrays(by, cells)
+    base, oracle = arrays["fuzzy_i"], arrays["oracle"]
+    text = " ".join(README.read_text(encoding="utf-8").split())
+    m = re.search(r"`v1_dagger_polish_ppo` closes \*\*(\d+) % of the fuzzy-I–oracle gap on "
+                  r"error \(95 % bootstrap interval (\d+)-(\d+) %\) and (\d+) % on openings "
+                  r"\((\d+)-(\d+) %\)\*\*", text)  # fmt: skip
+    assert m, "the 40-seed goal-2 bullet was not found"
+    v = arrays[_policy("agent `v1_dagger_polish_ppo`")]
+    share = oracle_gap.gap_shares(v, base, oracle)
+    bs = oracle_gap.bootstrap_shares(v, base, oracle, [ps for ps, _ in cells], 2000, 0)
+    lo, hi = np.percentile(bs, [2.5, 97.5], axis=0)
+    got = [share[0], lo[0], hi[0], share[1], lo[1], hi[1]]
+    assert [int(g) for g in m.groups()] == [int(round(x)) for x in got]
