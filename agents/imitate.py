@@ -23,6 +23,10 @@ oracle's duty, its log-std left at ``log_std_init``), saved as an ordinary PPO `
 with a ``config.yaml`` the loader, the exporter, the suite and ``agents.train --set
 init_from=...`` (RL fine-tuning) all read like any other run's.
 
+With ``residual`` the student is a residual agent of a base controller: it observes the
+base's duty too and is labelled with the correction that turns that duty into the oracle's
+(:class:`agents.residual.BatchedResidual`).
+
 Data: the training envs are the suite's TRAIN split only (a family mixture of TRAIN member
 seeds, env seeds ``seed``, ``seed+1``, ...; keep them clear of the TEST seeds 1000-1999 and of
 the validation seeds); the oracle's own cost weight is ``oracle.opening_weight``.
