@@ -62,7 +62,7 @@ from pneumo_env.validation import (
     check_mapping,
     check_range,
     check_str,
-)  # fmt: skip
+)
 
 LOSSES = {"mse": "mse_loss", "l1": "l1_loss"}
 """Regression losses of :attr:`ImitationConfig.loss`: name -> ``torch.nn.functional`` loss."""
