@@ -325,12 +325,12 @@ def test_residual_labels_make_the_oracle_drive_as_without_them():
     duty = np.clip(xr[:, -1] + 2.0 * yr, -1.0, 1.0)
     np.testing.assert_allclose(duty, yp, atol=1e-5)
     assert np.abs(yp).max() > 0.1 and np.abs(xr[:, -1]).max() > 0.1  # both move the valves
-    rff = make_policy_on(RESIDUAL_ENV)
+    rff = _rff_on(RESIDUAL_ENV)
     np.testing.assert_allclose(rff.predict(xp[:1], None, np.array([True]))[0][0, 0],
                                xr[0, -1], atol=1e-6)  # fmt: skip
 
 
-def make_policy_on(env_kwargs):
+def _rff_on(env_kwargs):
     import gymnasium as gym
 
     from baselines import make_policy
