@@ -108,6 +108,12 @@ def augment(
     return np.concatenate(parts, axis=-1)
 
 
+def extra_inputs(config: ResidualConfig, layout: ObservationLayout) -> int:
+    """Entries :func:`augment` appends to the env's observation: the base duty and, with
+    ``error_gain > 0``, the magnified errors of the current and each past measurement."""
+    return 1 + (1 + layout.history if config.error_gain > 0 else 0)
+
+
 def combine(u_base: np.ndarray, action: np.ndarray, scale: float) -> np.ndarray:
     """Applied duty ``clip(u_base + scale · clip(a, −1, 1), −1, 1)`` as float32."""
     a = np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0)
@@ -142,7 +148,7 @@ class ResidualWrapper(gym.Wrapper, gym.utils.RecordConstructorArgs):
             )
         self.base = config.make_base().bind(env)  # raises if the env lacks what it needs
         self._layout = env.unwrapped.observation_layout
-        extra = 1 + (1 + self._layout.history if config.error_gain > 0 else 0)
+        extra = extra_inputs(config, self._layout)
         low = np.append(env.observation_space.low, [-1.0] * extra).astype(np.float32)
         high = np.append(env.observation_space.high, [1.0] * extra).astype(np.float32)
         self.observation_space = spaces.Box(low, high, dtype=np.float32)
@@ -191,7 +197,7 @@ class BatchedResidual:
         self.config = config
         self.base = config.make_base().bind(env)
         self._layout = getattr(env, "unwrapped", env).observation_layout
-        self.extra_inputs = 1 + (1 + self._layout.history if config.error_gain > 0 else 0)
+        self.extra_inputs = extra_inputs(config, self._layout)
         """Entries :func:`augment` appends to the env's observation."""
         self._u_base: np.ndarray | None = None
         self._starts: np.ndarray | None = None  # None: the first batch starts every row
