@@ -8,6 +8,22 @@
 # for this stage, fixed before it runs: on to TEST only if it beats the shipped
 # v1_dagger_polish_ppo on both suite means of the family validation set (0.521 / 372) with all 8
 # family means better on both than every controller there.
+#
+# CORRECTION (2026-12-25, before the rerun): run as written (`python -m agents.train --config <this>`)
+# it is NOT the recipe. The recipe's point (the shipped v1_dagger_anchor_ppo,
+# runs/..._anchor_fw8__opening_weight=0.25_s100) came from `agents.sweep --grid opening_weight=0.25`,
+# which sets the top-level env_kwargs and eval_env_kwargs opening price to 0.25, so the holding
+# families (group 0) and the eval trained at 0.25; this file's 2.0 priced them 8x higher (and the
+# eval return -1355 -> -1602 is on that price). The recipe's point from this student is
+#   python -m agents.sweep --config <this> --grid opening_weight=0.25 --seeds 100
+# (run ..._fw8__opening_weight=0.25_s100). Its rule, fixed before it runs, judged on the family
+# validation set only (seeds 9000-9004 x 8 plant sets x 8 families, 3000 steps):
+#  - TEST only if it beats the shipped v1_dagger_polish_ppo on both suite means (0.521 / 372) with
+#    all 8 family means better on both than every controller (as above);
+#  - otherwise the shipped polish's settings (lr 2e-5, beta 64 holding / 16 moving per unit duty,
+#    the moving families' opening at 4.0, 750 k steps, seed 100) run from it only if it beats its
+#    plain counterpart v1_dagger_anchor_ppo on both suite means there (0.513 / 391); that polish
+#    then faces the TEST rule above.
 name: v1_dagger_h16_l1_feat300_ramp_big_rff_it12_ppo_anchor_fw8
 algo: ppo
 env_id: PneumoActuatorRandomized-v1
