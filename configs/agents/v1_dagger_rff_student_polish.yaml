@@ -3,7 +3,7 @@
 # to the 12-iteration residual student of the resistance feedforward
 # (runs/v1_dagger_h16_l1_feat300_ramp_big_rff_it12), skipping the lr-1e-4 `_fw8` stage.
 # Why: that stage, from the residual student and from the plain one, wanders — its held-out return
-# swings by 150-280 between evaluations 100 k steps apart, and the family validation of the
+# swings between evaluations 100 k steps apart (by up to 190 and 270, measured after), and the family validation of the
 # residual stage's checkpoints reads 0.551 / 401 (500 k), 0.522 / 366 (1 M), 0.523 / 400 (1.5 M);
 # the polish's fifth of the learning rate is what kept the holding families' accuracy
 # (docs/agents.md). The student's edge (0.481 / 457 against the plain student's 0.485 / 479) did
