@@ -8,6 +8,11 @@
 # student's few openings on step_ladder / end_stop_holds and its many on the sines; the _fw2
 # price (0.5, no anchor) did not cut the sine openings. The anchor holds the families whose
 # price is unchanged; the high price acts on the moving ones.
+# The shipped v1_dagger_anchor_ppo is `python -m agents.sweep --config <this> --grid
+# opening_weight=0.25 --seeds 100` (run ..._fw8__opening_weight=0.25_s100): the grid sets the
+# top-level and eval prices to 0.25. `agents.train --config <this>` as written prices the holding
+# families at 2.0 as well, which is not the recipe (a later run copied that by mistake:
+# docs/agents.md, "A residual student of the resistance feedforward").
 name: v1_dagger_h16_l1_feat300_ramp_big_ppo_kl_mix_std_anchor_fw8
 algo: ppo
 env_id: PneumoActuatorRandomized-v1
