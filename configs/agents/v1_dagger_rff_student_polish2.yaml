@@ -17,6 +17,16 @@
 # if both runs qualify, the one with less suite-mean error. Shipped only if, on TEST (40 seeds),
 # it is ahead of the shipped polish in more cells better on both than every controller in the mean
 # (18 of 64) — otherwise reported, not shipped.
+#
+# Follow-up, written after the two runs above (family validation 0.573 / 382 and 0.564 / 382: the
+# openings fell below PID's on sine and random_walk, but error rose on every family, most on
+# the holding group's driving_smooth, 0.26 -> 0.41 / 0.33) and before these run: hold the holding
+# group harder while the moving price rises less or the same,
+#   python -m agents.sweep --config configs/agents/v1_dagger_rff_student_polish2.yaml \
+#     --grid env_groups.0.anchor_weight=256 env_groups.1.env_kwargs.opening_weight=6,8 \
+#     --seeds 100 --name v1_dagger_rff_student_polish2_hold
+# (256 per unit residual = 128 per unit duty on the holding envs, twice the polish's; holding price
+# 0.25). The same rule as above, on the same family validation set.
 name: v1_dagger_rff_student_polish2
 algo: ppo
 env_id: PneumoActuatorRandomized-v1
