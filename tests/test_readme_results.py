@@ -5,6 +5,7 @@ A new scoreboard run that changes a number fails here until the README says the 
 from __future__ import annotations
 
 import csv
+import importlib.util
 import json
 import re
 from collections import defaultdict
@@ -18,6 +19,14 @@ README = ROOT / "README.md"
 ROWS = ROOT / "docs" / "scoreboard" / "rows.csv"
 
 pytestmark = pytest.mark.skipif(not ROWS.exists(), reason="needs the checkout's docs/")
+
+
+def _script(name: str):
+    """scripts/<name>.py as a module (the scripts are not a package)."""
+    spec = importlib.util.spec_from_file_location(name, ROOT / "scripts" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def _results_section() -> str:
@@ -78,12 +87,8 @@ def test_per_family_table_matches_the_scoreboard() -> None:
 def test_forty_seed_claims_restate_their_scoreboard() -> None:
     """The README's 40-seed bullet (goal cells, cells behind in the mean) restates
     docs/scoreboard_seeds40 as scripts/goal_check.py counts it."""
-    import importlib.util
-
     folder = ROOT / "docs" / "scoreboard_seeds40"
-    spec = importlib.util.spec_from_file_location("goal_check", ROOT / "scripts" / "goal_check.py")
-    goal_check = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(goal_check)
+    goal_check = _script("goal_check")
     with open(folder / "paired.csv", newline="") as fh:
         paired = list(csv.DictReader(fh))
     with open(folder / "rows.csv", newline="") as fh:
@@ -106,13 +111,7 @@ def test_goal_two_at_forty_seeds_restates_oracle_gap() -> None:
     """The README's 40-seed goal-2 bullet (shares of the fuzzy-I–oracle gap on
     driving_smooth and their bootstrap intervals) restates scripts/oracle_gap.py on the
     committed rows, seed 0, 2000 resamples."""
-    import importlib.util
-
-    import numpy as np
-
-    spec = importlib.util.spec_from_file_location("oracle_gap", ROOT / "scripts" / "oracle_gap.py")
-    oracle_gap = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(oracle_gap)
+    oracle_gap = _script("oracle_gap")
     docs = ROOT / "docs"
     paths = [str(docs / f / "rows.csv") for f in
              ("scoreboard_oracle", "scoreboard_oracle_seeds40", "scoreboard_seeds40")]  # fmt: skip
