@@ -469,3 +469,83 @@ def test_oracle_gap_shares_and_their_bootstrap_interval(tmp_path, capsys) -> Non
     oracle_gap.main([str(path), "--bootstrap", "500", "--seed", "1"])
     out = capsys.readouterr().out
     assert "| agent | 0.750 | 300 | 50 % | 50 % |" in out and "partial" not in out
+
+
+def _select_script(monkeypatch):
+    monkeypatch.syspath_prepend(str(SCRIPTS))  # it imports goal_check, as when run from scripts/
+    return _script("select_checkpoint")
+
+
+def _rows_for_selection() -> list[dict]:
+    """Two families x two plant sets x 3 seeds; PID and fuzzy-I (0.05 more error, one opening
+    fewer), and three candidates. ``a``: 0.1 less error and 10 fewer openings than PID in
+    three cells, 0.3 more error in sine/harsh (cells 3; the sine family lost, families 1).
+    ``c``: the same pattern at -0.05 / +0.1 (cells 3, families 1, 0.0125 less mean error than
+    ``a``). ``b``: 0.5 less error everywhere, 10 fewer openings on nominal and 30 more on harsh
+    (cells 2, families 0, the least error)."""
+    rng = np.random.default_rng(5)
+    lose = ("sine", "harsh")
+    rows = []
+    for family in ("sine", "chirp"):
+        for plant_set in ("nominal", "harsh"):
+            for seed in range(3):
+                e, o = 1.0 + rng.random(), 600.0 + 50 * rng.random()
+                cell = (family, plant_set)
+                for policy, err, opn in (
+                    ("pid", e, o),
+                    ("fuzzy_i", e + 0.05, o - 1.0),
+                    ("agent:a", e + (0.3 if cell == lose else -0.1), o - 10.0),
+                    ("agent:b", e - 0.5, o + (-10.0 if plant_set == "nominal" else 30.0)),
+                    ("agent:c", e + (0.1 if cell == lose else -0.05), o - 10.0),
+                ):
+                    rows.append({"reference": family, "plant_set": plant_set, "seed": seed,
+                                 "policy": policy, "mean_abs_error_pct": err,
+                                 "openings_per_min": opn})  # fmt: skip
+    return rows
+
+
+def test_select_checkpoint_ranks_cells_then_families_then_error(monkeypatch) -> None:
+    """The candidate with the most cells better on both than every controller in the mean is
+    chosen over one with less error; a tie in cells goes to the one with more families, and a
+    tie in both to the lower suite-mean error."""
+    sel = _select_script(monkeypatch)
+    rows = _rows_for_selection()
+    scores = sel.score(rows, ["agent:a", "agent:b", "agent:c"], ["pid", "fuzzy_i"])
+    got = {s["policy"]: (s["cells"], s["families"]) for s in scores}
+    assert got == {"agent:a": (3, 1), "agent:b": (2, 0), "agent:c": (3, 1)}
+    assert all(s["n_cells"] == 4 and s["episodes"] == 12 for s in scores)
+    err = {s["policy"]: s["error"] for s in scores}
+    assert err["agent:b"] < err["agent:c"] < err["agent:a"]
+    assert err["agent:a"] - err["agent:c"] == pytest.approx(0.0125, abs=1e-12)
+    assert sel.choose(scores)["policy"] == "agent:c"  # a tie with a in cells and families
+    assert sel.choose([s for s in scores if s["policy"] != "agent:c"])["policy"] == "agent:a"
+    more_fams = [dict(s, families=2) if s["policy"] == "agent:a" else s for s in scores]
+    assert sel.choose(more_fams)["policy"] == "agent:a"
+
+
+def test_select_checkpoint_cli_writes_its_choice_and_refuses_rows_without_controllers(
+    tmp_path, monkeypatch, capsys
+) -> None:
+    sel = _select_script(monkeypatch)
+    rows = _rows_for_selection()
+    cands, ctrls = tmp_path / "cands", tmp_path / "ctrls"
+    for folder, learned in ((cands, True), (ctrls, False)):
+        folder.mkdir()
+        mine = [r for r in rows if r["policy"].startswith("agent:") == learned]
+        with open(folder / "rows.csv", "w", newline="") as fh:
+            w = csv.DictWriter(fh, fieldnames=list(mine[0]))
+            w.writeheader()
+            w.writerows(mine)
+    out = tmp_path / "selection.json"
+    monkeypatch.setattr("sys.argv", ["select_checkpoint.py", str(cands), "--add", str(ctrls),
+                                     "--json", str(out)])  # fmt: skip
+    sel.main()
+    printed = capsys.readouterr().out
+    assert "| agent:c **chosen** | 3 / 4 | 1 |" in printed
+    got = json.loads(out.read_text())
+    assert got["chosen"] == "agent:c" and got["controllers"] == ["pid", "fuzzy_i"]
+    assert got["seeds"] == [0, 1, 2] and len(got["scores"]) == 3
+    monkeypatch.setattr("sys.argv", ["select_checkpoint.py", str(cands)])
+    with pytest.raises(SystemExit):
+        sel.main()
+    assert "need candidates" in capsys.readouterr().err

@@ -1,0 +1,99 @@
+"""Choose one of a run's checkpoints on a TRAIN-side held-out suite, by the goal's own count.
+
+Usage::
+
+    python scripts/select_checkpoint.py docs/selection_train/<run> \
+        --add docs/selection_train/controllers [--json docs/selection_train/<run>/selection.json]
+
+Reads ``rows.csv`` of a suite folder whose learned policies (``agent:``/``table:``) are the
+candidates (e.g. ``agent:runs/x/checkpoints/step_150000.zip`` ... ``agent:runs/x``) and whose
+other policies, with those of the ``--add`` folders (the same seeds), are the controllers.
+For each candidate, over the family × plant-set cells: the cells where it is better on both
+metrics than every controller in the mean paired difference (the count more seeds could
+turn into the goal's; :func:`goal_check.goal_cells` with ``significant=False``), the families
+better on both in the mean (all plant sets pooled, :func:`goal_check.goal_families`), and its
+suite-mean error and openings per minute. The chosen candidate has the most cells; ties go to
+the most families, then to the lower suite-mean error.
+
+Meant for TRAIN seeds (e.g. 30000-30004, not the trainer's eval seeds): a choice made on the
+validation or TEST seeds would spend the set it is later judged on.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+from goal_check import _read, goal_cells, goal_families  # scripts/ is sys.path[0]
+
+from pneumo_env.evaluation.scoreboard import ERROR, OPENINGS, paired_rows
+from pneumo_env.evaluation.scoreboard import LEARNED_PREFIXES as LEARNED
+
+
+def score(rows: list[dict], candidates: list[str], controllers: list[str]) -> list[dict]:
+    """One dict per candidate (in the order given): ``cells`` and ``families`` better on both
+    than every controller in the mean, ``error`` and ``openings`` suite means, ``episodes``.
+    ``rows`` have numeric metrics and integer seeds."""
+    out = []
+    for c in candidates:
+        paired = paired_rows(rows, [c], controllers)
+        cells = goal_cells(paired, c, controllers, significant=False)
+        fams = goal_families(rows, c, controllers, significant=False)
+        mine = [r for r in rows if r["policy"] == c]
+        out.append(
+            {
+                "policy": c,
+                "cells": int(sum(sum(v.values()) for v in cells.values())),
+                "n_cells": int(sum(len(v) for v in cells.values())),
+                "families": int(sum(fams.values())),
+                "error": float(np.mean([r[ERROR] for r in mine])),
+                "openings": float(np.mean([r[OPENINGS] for r in mine])),
+                "episodes": len(mine),
+            }
+        )
+    return out
+
+
+def choose(scores: list[dict]) -> dict:
+    """The candidate with the most cells, then the most families, then the least error."""
+    return min(scores, key=lambda s: (-s["cells"], -s["families"], s["error"]))
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("folder", type=Path, help="suite folder with the candidates' rows")
+    p.add_argument("--add", type=Path, action="append", default=[], metavar="FOLDER",
+                   help="a suite folder with the controllers' rows on the same seeds")  # fmt: skip
+    p.add_argument("--json", type=Path, help="write the scores and the choice here")
+    args = p.parse_args()
+    rows = _read(args.folder / "rows.csv")
+    for extra in args.add:
+        rows += _read(extra / "rows.csv")
+    rows = [{**r, "seed": int(r["seed"]), ERROR: float(r[ERROR]), OPENINGS: float(r[OPENINGS])}
+            for r in rows]  # fmt: skip
+    policies = list(dict.fromkeys(r["policy"] for r in rows))
+    candidates = [q for q in policies if q.startswith(LEARNED)]
+    controllers = [q for q in policies if not q.startswith(LEARNED)]
+    if not candidates or not controllers:
+        p.error(f"need candidates (agent:/table:) and controllers in the rows; found {policies}")
+    scores = score(rows, candidates, controllers)
+    best = choose(scores)
+    print("| candidate | cells better on both in the mean | families | error [% stroke] "
+          "| openings/min |")  # fmt: skip
+    print("|---|---|---|---|---|")
+    for s in scores:
+        mark = " **chosen**" if s is best else ""
+        print(f"| {s['policy']}{mark} | {s['cells']} / {s['n_cells']} | {s['families']} | "
+              f"{s['error']:.3f} | {s['openings']:.0f} |")  # fmt: skip
+    seeds = sorted({r["seed"] for r in rows})
+    print(f"\nchosen: {best['policy']} ({len(controllers)} controllers, seeds {seeds})")
+    if args.json:
+        record = {"controllers": controllers, "seeds": seeds, "scores": scores,
+                  "chosen": best["policy"]}  # fmt: skip
+        args.json.write_text(json.dumps(record, indent=1))
+
+
+if __name__ == "__main__":
+    main()
