@@ -225,7 +225,8 @@ def run_jobs(
     workers: int = 1,
     progress: Callable[[int, int, Job], None] | None = None,
 ) -> list[dict[str, Any]]:
-    """Run independent jobs, in this process (``workers=1``) or in worker processes.
+    """Run independent jobs, in this process (``workers=1``) or in worker processes; either
+    way each job steps its plants on one thread (the cores go to the workers).
 
     The rows come back in job order whatever the worker count, and each row depends on its
     job only, so the result is the same for any ``workers``.
@@ -235,7 +236,10 @@ def run_jobs(
     rows: list[dict[str, Any]] = []
     if workers == 1 or len(jobs) <= 1:
         for k, job in enumerate(jobs):
-            rows += run_job(job, factory)
+            # one thread: a job's batch (at most seeds_per_job plants) is too small for the
+            # plant step's threads to pay (measured, docs/agents.md "Choosing the PPO stage's
+            # checkpoint on TRAIN seeds": as fast alone, 7x slower beside another process)
+            rows += run_job(job, factory, threads=1)
             if progress is not None:
                 progress(k + 1, len(jobs), job)
         return rows

@@ -122,3 +122,22 @@ def test_deterministic_rows_show_no_spread() -> None:
     s = summarize_rows(rows)[0]
     assert s["mean_abs_error_pct"] == 2.03 and s["mean_abs_error_pct_ci"] == 0.0
     assert np.isfinite(s["openings_per_min_ci"])
+
+
+@pytest.mark.parametrize("n_jobs", [1, 3])
+def test_jobs_in_this_process_step_their_plants_on_one_thread(monkeypatch, n_jobs) -> None:
+    """run_jobs(workers=1) (and one job whatever the workers) runs each job with threads=1, as
+    its worker processes do: a job's few plants are too small a batch for threads, and
+    threads beside another process slowed an evaluation sevenfold (docs/agents.md)."""
+    import pneumo_env.evaluation.suite as suite
+
+    seen = []
+    monkeypatch.setattr(
+        suite, "run_job", lambda job, factory=None, threads=None: seen.append(threads) or []
+    )
+    jobs = [Job("pid", "sine", "nominal", (1000 + k,), steps=50) for k in range(n_jobs)]
+    assert run_jobs(jobs, workers=1) == []
+    assert seen == [1] * n_jobs
+    if n_jobs == 1:
+        run_jobs(jobs, workers=2)
+        assert seen == [1, 1]
