@@ -24,9 +24,10 @@
 #       (configs/agents/v1_dagger_anchor_ppo_polish.yaml and its grid, same seed); that polish
 #       goes to TEST only if it beats the shipped v1_dagger_polish_ppo on both family-validation
 #       suite means (0.521 / 372) with 8 of 8 family means better on both than every controller.
-# Run:
-#   python -m agents.train --config configs/agents/v1_dagger_anchor_ckpt.yaml
-#   python -m agents.train --config configs/agents/v1_dagger_anchor_ckpt.yaml --set seed=800 name=v1_dagger_anchor_ckpt_s800
+# Run (the file was named v1_dagger_anchor_ckpt.yaml when the runs were made; renamed after,
+# as the config tests ask the name to be the file's stem):
+#   python -m agents.train --config configs/agents/v1_dagger_anchor_ckpt_s700.yaml
+#   python -m agents.train --config configs/agents/v1_dagger_anchor_ckpt_s700.yaml --set seed=800 name=v1_dagger_anchor_ckpt_s800
 name: v1_dagger_anchor_ckpt_s700
 algo: ppo
 env_id: PneumoActuatorRandomized-v1
