@@ -50,6 +50,14 @@ def _read(path: Path) -> list[dict]:
         return list(csv.DictReader(fh))
 
 
+def numeric_rows(rows: list[dict]) -> list[dict]:
+    """``rows.csv`` rows with integer seeds and float metrics (what the pairings read)."""
+    return [
+        {**r, "seed": int(r["seed"]), ERROR: float(r[ERROR]), OPENINGS: float(r[OPENINGS])}
+        for r in rows
+    ]
+
+
 def goal_cells(
     paired: list[dict], agent: str, controllers: list[str], significant: bool = True
 ) -> dict:
@@ -208,10 +216,7 @@ def main() -> None:
     if not controllers:
         p.error(f"the rows of {args.folder} have no controller to compare with; --add the "
                 "folder that has the controllers' rows on the same cells")  # fmt: skip
-    numeric = [
-        {**r, "seed": int(r["seed"]), ERROR: float(r[ERROR]), OPENINGS: float(r[OPENINGS])}
-        for r in rows
-    ]
+    numeric = numeric_rows(rows)
     for agent in args.agent:
         if not any(r["candidate"] == agent for r in paired):
             paired += [

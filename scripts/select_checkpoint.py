@@ -26,7 +26,7 @@ import json
 from pathlib import Path
 
 import numpy as np
-from goal_check import _read, goal_cells, goal_families  # scripts/ is sys.path[0]
+from goal_check import _read, goal_cells, goal_families, numeric_rows  # scripts/ is sys.path[0]
 
 from pneumo_env.evaluation.scoreboard import ERROR, OPENINGS, paired_rows
 from pneumo_env.evaluation.scoreboard import LEARNED_PREFIXES as LEARNED
@@ -71,8 +71,7 @@ def main() -> None:
     rows = _read(args.folder / "rows.csv")
     for extra in args.add:
         rows += _read(extra / "rows.csv")
-    rows = [{**r, "seed": int(r["seed"]), ERROR: float(r[ERROR]), OPENINGS: float(r[OPENINGS])}
-            for r in rows]  # fmt: skip
+    rows = numeric_rows(rows)
     policies = list(dict.fromkeys(r["policy"] for r in rows))
     candidates = [q for q in policies if q.startswith(LEARNED)]
     controllers = [q for q in policies if not q.startswith(LEARNED)]
