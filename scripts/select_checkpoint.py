@@ -17,6 +17,11 @@ the most families, then to the lower suite-mean error.
 
 Meant for TRAIN seeds (e.g. 30000-30004, not the trainer's eval seeds): a choice made on the
 validation or TEST seeds would spend the set it is later judged on.
+
+``--judge FOLDER`` (repeatable; the folders' rows are joined) scores the same candidates on
+another suite (the validation seeds, with controllers there) after the choice, and prints the
+rank correlation (Spearman) of the candidates between the two sets by suite-mean error and by
+the cell count: whether the selection set's order is the judge's order. It changes no choice.
 """
 
 from __future__ import annotations
@@ -27,6 +32,7 @@ from pathlib import Path
 
 import numpy as np
 from goal_check import _read, goal_cells, goal_families, numeric_rows  # scripts/ is sys.path[0]
+from scipy import stats as scipy_stats
 
 from pneumo_env.evaluation.scoreboard import ERROR, OPENINGS, paired_rows
 from pneumo_env.evaluation.scoreboard import LEARNED_PREFIXES as LEARNED
@@ -61,22 +67,53 @@ def choose(scores: list[dict]) -> dict:
     return min(scores, key=lambda s: (-s["cells"], -s["families"], s["error"]))
 
 
+def joined_rows(folders: list[Path]) -> list[dict]:
+    """The rows of several suite folders, numeric; an episode (policy, reference, plant set,
+    seed) present twice must have the same metrics, and is kept once."""
+    seen: dict = {}
+    for folder in folders:
+        for r in numeric_rows(_read(folder / "rows.csv")):
+            key = (r["policy"], r["reference"], r["plant_set"], r["seed"])
+            if key in seen and (seen[key][ERROR], seen[key][OPENINGS]) != (r[ERROR], r[OPENINGS]):
+                raise SystemExit(f"episode {key} differs between the folders {folders}")
+            seen.setdefault(key, r)
+    return list(seen.values())
+
+
+def rank_agreement(chosen_on: list[dict], judged_on: list[dict]) -> dict:
+    """Spearman's rho (and its two-sided p) of the candidates between two score lists of the
+    same candidates: by suite-mean error and by the cell count."""
+    by = {s["policy"]: s for s in judged_on}
+    out = {}
+    for key in ("error", "cells"):
+        a = [s[key] for s in chosen_on]
+        b = [by[s["policy"]][key] for s in chosen_on]
+        rho, pval = scipy_stats.spearmanr(a, b)
+        out[key] = {"rho": float(rho), "p": float(pval)}
+    return out
+
+
+def _split(rows: list[dict]) -> tuple[list[str], list[str]]:
+    policies = list(dict.fromkeys(r["policy"] for r in rows))
+    return [q for q in policies if q.startswith(LEARNED)], [
+        q for q in policies if not q.startswith(LEARNED)
+    ]
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("folder", type=Path, help="suite folder with the candidates' rows")
     p.add_argument("--add", type=Path, action="append", default=[], metavar="FOLDER",
                    help="a suite folder with the controllers' rows on the same seeds")  # fmt: skip
     p.add_argument("--json", type=Path, help="write the scores and the choice here")
+    p.add_argument("--judge", type=Path, action="append", default=[], metavar="FOLDER",
+                   help="suite folder(s) to score the candidates on after the choice")  # fmt: skip
     args = p.parse_args()
-    rows = _read(args.folder / "rows.csv")
-    for extra in args.add:
-        rows += _read(extra / "rows.csv")
-    rows = numeric_rows(rows)
-    policies = list(dict.fromkeys(r["policy"] for r in rows))
-    candidates = [q for q in policies if q.startswith(LEARNED)]
-    controllers = [q for q in policies if not q.startswith(LEARNED)]
+    rows = joined_rows([args.folder, *args.add])
+    candidates, controllers = _split(rows)
     if not candidates or not controllers:
-        p.error(f"need candidates (agent:/table:) and controllers in the rows; found {policies}")
+        p.error(f"need candidates (agent:/table:) and controllers in the rows; found "
+                f"{candidates + controllers}")  # fmt: skip
     scores = score(rows, candidates, controllers)
     best = choose(scores)
     print("| candidate | cells better on both in the mean | families | error [% stroke] "
@@ -88,9 +125,32 @@ def main() -> None:
               f"{s['error']:.3f} | {s['openings']:.0f} |")  # fmt: skip
     seeds = sorted({r["seed"] for r in rows})
     print(f"\nchosen: {best['policy']} ({len(controllers)} controllers, seeds {seeds})")
+    record = {"controllers": controllers, "seeds": seeds, "scores": scores,
+              "chosen": best["policy"]}  # fmt: skip
+    if args.judge:
+        jrows = joined_rows(args.judge)
+        jlearned, jcontrollers = _split(jrows)
+        missing = [c for c in candidates if c not in jlearned]
+        if missing or sorted(jcontrollers) != sorted(controllers):
+            p.error(f"the judge folders need every candidate and the same controllers; "
+                    f"missing {missing}, controllers {jcontrollers}")  # fmt: skip
+        judged = score(jrows, candidates, controllers)
+        agree = rank_agreement(scores, judged)
+        jseeds = sorted({r["seed"] for r in jrows})
+        print(f"\njudged on seeds {jseeds}:\n")
+        print("| candidate | selection: cells, error, openings | judge: cells, families, "
+              "error, openings |")  # fmt: skip
+        print("|---|---|---|")
+        for s, j in zip(scores, judged, strict=True):
+            mark = " **chosen**" if s is best else ""
+            sel = f"{s['cells']}, {s['error']:.3f}, {s['openings']:.0f}"
+            jud = f"{j['cells']}, {j['families']}, {j['error']:.3f}, {j['openings']:.0f}"
+            print(f"| {s['policy']}{mark} | {sel} | {jud} |")
+        for key, a in agree.items():
+            print(f"Spearman rho by {key}: {a['rho']:+.2f} (p = {a['p']:.2f}, "
+                  f"{len(candidates)} candidates)")  # fmt: skip
+        record.update(judge_seeds=jseeds, judged=judged, rank_agreement=agree)
     if args.json:
-        record = {"controllers": controllers, "seeds": seeds, "scores": scores,
-                  "chosen": best["policy"]}  # fmt: skip
         args.json.write_text(json.dumps(record, indent=1))
 
 

@@ -504,6 +504,14 @@ def _rows_for_selection() -> list[dict]:
     return rows
 
 
+def _write_rows(folder: Path, rows: list[dict]) -> None:
+    folder.mkdir()
+    with open(folder / "rows.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+
+
 def test_select_checkpoint_ranks_cells_then_families_then_error(monkeypatch) -> None:
     """The candidate with the most cells better on both than every controller in the mean is
     chosen over one with less error; a tie in cells goes to the one with more families, and a
@@ -530,12 +538,7 @@ def test_select_checkpoint_cli_writes_its_choice_and_refuses_rows_without_contro
     rows = _rows_for_selection()
     cands, ctrls = tmp_path / "cands", tmp_path / "ctrls"
     for folder, learned in ((cands, True), (ctrls, False)):
-        folder.mkdir()
-        mine = [r for r in rows if r["policy"].startswith("agent:") == learned]
-        with open(folder / "rows.csv", "w", newline="") as fh:
-            w = csv.DictWriter(fh, fieldnames=list(mine[0]))
-            w.writeheader()
-            w.writerows(mine)
+        _write_rows(folder, [r for r in rows if r["policy"].startswith("agent:") == learned])
     out = tmp_path / "selection.json"
     monkeypatch.setattr("sys.argv", ["select_checkpoint.py", str(cands), "--add", str(ctrls),
                                      "--json", str(out)])  # fmt: skip
@@ -549,3 +552,35 @@ def test_select_checkpoint_cli_writes_its_choice_and_refuses_rows_without_contro
     with pytest.raises(SystemExit):
         sel.main()
     assert "need candidates" in capsys.readouterr().err
+
+
+def test_select_checkpoint_judge_scores_the_same_candidates_elsewhere_and_ranks_agreement(
+    tmp_path, monkeypatch, capsys
+) -> None:
+    """``--judge`` rescores the candidates on another suite after the choice (which it does not
+    change) and gives Spearman's rho of the two orders: +1 on a copy of the selection rows,
+    -1 by error when the judge reverses the candidates' errors; an episode that differs
+    between two judge folders is an error."""
+    sel = _select_script(monkeypatch)
+    rows = _rows_for_selection()
+    _write_rows(tmp_path / "sel", rows)
+    _write_rows(tmp_path / "same", rows)
+    shift = {"agent:a": -1.0, "agent:b": +1.0, "agent:c": 0.0}  # error order a < c < b
+    _write_rows(tmp_path / "flip", [dict(r, mean_abs_error_pct=r["mean_abs_error_pct"]
+                                         + shift.get(r["policy"], 0.0)) for r in rows])  # fmt: skip
+    out = tmp_path / "s.json"
+    for judge, rho_error in (("same", 1.0), ("flip", -1.0)):
+        argv = ["x", str(tmp_path / "sel"), "--judge", str(tmp_path / judge), "--json", str(out)]
+        monkeypatch.setattr("sys.argv", argv)
+        sel.main()
+        got = json.loads(out.read_text())
+        assert got["chosen"] == "agent:c"  # the judge does not change the choice
+        assert got["rank_agreement"]["error"]["rho"] == pytest.approx(rho_error, abs=1e-12)
+        assert got["judge_seeds"] == [0, 1, 2] and len(got["judged"]) == 3
+    assert got["rank_agreement"]["cells"]["rho"] < 1.0  # the flipped judge loses a's cells
+    assert "Spearman rho by error: -1.00" in capsys.readouterr().out
+    argv = ["x", str(tmp_path / "sel"), "--judge", str(tmp_path / "same"),
+            "--judge", str(tmp_path / "flip")]  # fmt: skip
+    monkeypatch.setattr("sys.argv", argv)
+    with pytest.raises(SystemExit, match="differs between the folders"):
+        sel.main()
