@@ -51,7 +51,7 @@ env_kwargs:
 n_envs: 8
 total_timesteps: 750000
 seed: 100
-init_from: runs/v1_dagger_h16_l1_feat300_ramp_big_ppo_kl_mix_std_anchor_fw8__opening_weight=0.25_s100/model.zip  # placeholder: the chosen seed's model.zip is written here after the selection
+init_from: runs/v1_dagger_anchor_ckpt_s800/model.zip  # the seed chosen on TRAIN seeds 30000-30009 (docs/selection_train/seeds_fw8/selection.json)
 anchor_weight: 4.0
 env_groups:  # n_envs 8: four at the recipe's 0.25, four at the swept price on the families whose reference keeps moving
   - n_envs: 4
