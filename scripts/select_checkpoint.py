@@ -36,6 +36,7 @@ from scipy import stats as scipy_stats
 
 from pneumo_env.evaluation.scoreboard import ERROR, OPENINGS, paired_rows
 from pneumo_env.evaluation.scoreboard import LEARNED_PREFIXES as LEARNED
+from pneumo_env.evaluation.stats import mean_ci
 
 
 def score(rows: list[dict], candidates: list[str], controllers: list[str]) -> list[dict]:
@@ -90,6 +91,29 @@ def rank_agreement(chosen_on: list[dict], judged_on: list[dict]) -> dict:
         b = [by[s["policy"]][key] for s in chosen_on]
         rho, pval = scipy_stats.spearmanr(a, b)
         out[key] = {"rho": float(rho), "p": float(pval)}
+    return out
+
+
+def chosen_against(rows: list[dict], chosen: str, candidates: list[str]) -> dict:
+    """The chosen candidate minus each other candidate, and minus the candidates' mean (all of
+    them, the chosen included), paired by episode (reference, plant set, seed) over the
+    episodes every candidate has: {name: {metric: (mean, 95 % half-width)}}."""
+    by: dict = {}
+    for r in rows:
+        if r["policy"] in candidates:
+            by.setdefault((r["reference"], r["plant_set"], r["seed"]), {})[r["policy"]] = r
+    episodes = [e for e in by.values() if len(e) == len(candidates)]
+    out: dict = {}
+    for other in [*(c for c in candidates if c != chosen), "mean of the candidates"]:
+        out[other] = {}
+        for key, metric in (("error", ERROR), ("openings", OPENINGS)):
+            mine = np.array([e[chosen][metric] for e in episodes])
+            if other in candidates:
+                theirs = np.array([e[other][metric] for e in episodes])
+            else:
+                theirs = np.array([np.mean([e[c][metric] for c in candidates]) for e in episodes])
+            ci = mean_ci(mine - theirs)
+            out[other][key] = (float(ci.mean), float(ci.half_width))
     return out
 
 
@@ -149,7 +173,12 @@ def main() -> None:
         for key, a in agree.items():
             print(f"Spearman rho by {key}: {a['rho']:+.2f} (p = {a['p']:.2f}, "
                   f"{len(candidates)} candidates)")  # fmt: skip
-        record.update(judge_seeds=jseeds, judged=judged, rank_agreement=agree)
+        versus = chosen_against(jrows, best["policy"], candidates)
+        print("\nthe chosen minus, paired over the judge's episodes (95 % half-width):")
+        for other, d in versus.items():
+            print(f"  {other}: {d['error'][0]:+.3f} ± {d['error'][1]:.3f} % error, "
+                  f"{d['openings'][0]:+.1f} ± {d['openings'][1]:.1f} openings/min")  # fmt: skip
+        record.update(judge_seeds=jseeds, judged=judged, rank_agreement=agree, chosen_minus=versus)
     if args.json:
         args.json.write_text(json.dumps(record, indent=1))
 

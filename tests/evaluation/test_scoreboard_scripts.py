@@ -578,6 +578,15 @@ def test_select_checkpoint_judge_scores_the_same_candidates_elsewhere_and_ranks_
         assert got["rank_agreement"]["error"]["rho"] == pytest.approx(rho_error, abs=1e-12)
         assert got["judge_seeds"] == [0, 1, 2] and len(got["judged"]) == 3
     assert got["rank_agreement"]["cells"]["rho"] < 1.0  # the flipped judge loses a's cells
+    # paired over the flipped judge's 12 episodes: c - a = +1 - 0.0125 (c: 0.05 more error
+    # than a in 9 episodes, 0.2 less in 3), c - b = -1 + 0.4875; openings c - b: 0 on nominal,
+    # -40 on harsh
+    minus = got["chosen_minus"]
+    assert minus["agent:a"]["error"][0] == pytest.approx(0.9875, abs=1e-9)
+    assert minus["agent:a"]["openings"] == pytest.approx([0.0, 0.0], abs=1e-9)
+    assert minus["agent:b"]["error"][0] == pytest.approx(-0.5125, abs=1e-9)
+    assert minus["agent:b"]["openings"][0] == pytest.approx(-20.0, abs=1e-9)
+    assert minus["mean of the candidates"]["error"][0] == pytest.approx(0.475 / 3, abs=1e-9)
     assert "Spearman rho by error: -1.00" in capsys.readouterr().out
     argv = ["x", str(tmp_path / "sel"), "--judge", str(tmp_path / "same"),
             "--judge", str(tmp_path / "flip")]  # fmt: skip
