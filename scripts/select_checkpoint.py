@@ -71,12 +71,20 @@ def choose(scores: list[dict]) -> dict:
 def joined_rows(folders: list[Path]) -> list[dict]:
     """The rows of several suite folders, numeric; an episode (policy, reference, plant set,
     seed) present twice must have the same metrics, and is kept once."""
+    try:
+        return joined_rows_of([numeric_rows(_read(f / "rows.csv")) for f in folders])
+    except ValueError as e:
+        raise SystemExit(f"{e} between the folders {folders}") from None
+
+
+def joined_rows_of(row_lists: list[list[dict]]) -> list[dict]:
+    """:func:`joined_rows` of numeric row lists; a ValueError names an episode that differs."""
     seen: dict = {}
-    for folder in folders:
-        for r in numeric_rows(_read(folder / "rows.csv")):
+    for rows in row_lists:
+        for r in rows:
             key = (r["policy"], r["reference"], r["plant_set"], r["seed"])
             if key in seen and (seen[key][ERROR], seen[key][OPENINGS]) != (r[ERROR], r[OPENINGS]):
-                raise SystemExit(f"episode {key} differs between the folders {folders}")
+                raise ValueError(f"episode {key} differs")
             seen.setdefault(key, r)
     return list(seen.values())
 
@@ -129,11 +137,19 @@ def main() -> None:
     p.add_argument("folder", type=Path, help="suite folder with the candidates' rows")
     p.add_argument("--add", type=Path, action="append", default=[], metavar="FOLDER",
                    help="a suite folder with the controllers' rows on the same seeds")  # fmt: skip
+    p.add_argument("--controllers-from", type=Path, action="append", default=[],
+                   metavar="FOLDER", help="a suite folder whose controllers' rows join (its "
+                   "agents do not: they are not candidates)")  # fmt: skip
     p.add_argument("--json", type=Path, help="write the scores and the choice here")
     p.add_argument("--judge", type=Path, action="append", default=[], metavar="FOLDER",
                    help="suite folder(s) to score the candidates on after the choice")  # fmt: skip
     args = p.parse_args()
     rows = joined_rows([args.folder, *args.add])
+    if args.controllers_from:
+        theirs = [
+            r for r in joined_rows(args.controllers_from) if not r["policy"].startswith(LEARNED)
+        ]
+        rows = joined_rows_of([rows, theirs])
     candidates, controllers = _split(rows)
     if not candidates or not controllers:
         p.error(f"need candidates (agent:/table:) and controllers in the rows; found "

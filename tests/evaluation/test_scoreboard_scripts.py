@@ -552,6 +552,24 @@ def test_select_checkpoint_cli_writes_its_choice_and_refuses_rows_without_contro
     with pytest.raises(SystemExit):
         sel.main()
     assert "need candidates" in capsys.readouterr().err
+    # --controllers-from: that folder's controllers join, its agents are not candidates
+    both = tmp_path / "both"
+    _write_rows(both, [r for r in rows if r["policy"] != "agent:c"])
+    only_ab = tmp_path / "only_ab"
+    _write_rows(only_ab, [r for r in rows if r["policy"] in ("agent:a", "agent:b")])
+    argv = [
+        "select_checkpoint.py",
+        str(only_ab),
+        "--controllers-from",
+        str(both),
+        "--json",
+        str(out),
+    ]
+    monkeypatch.setattr("sys.argv", argv)
+    sel.main()
+    got = json.loads(out.read_text())
+    assert [s["policy"] for s in got["scores"]] == ["agent:a", "agent:b"]
+    assert got["chosen"] == "agent:a" and got["controllers"] == ["pid", "fuzzy_i"]
 
 
 def test_select_checkpoint_judge_scores_the_same_candidates_elsewhere_and_ranks_agreement(
