@@ -22,6 +22,8 @@ validation or TEST seeds would spend the set it is later judged on.
 another suite (the validation seeds, with controllers there) after the choice, and prints the
 rank correlation (Spearman) of the candidates between the two sets by suite-mean error and by
 the cell count: whether the selection set's order is the judge's order. It changes no choice.
+``--controllers-from FOLDER`` joins only the controllers' rows of a folder (its agents are not
+candidates). Rows of an episode found in two folders must agree, and count once.
 """
 
 from __future__ import annotations
