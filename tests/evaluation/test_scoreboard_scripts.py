@@ -552,19 +552,21 @@ def test_select_checkpoint_cli_writes_its_choice_and_refuses_rows_without_contro
     with pytest.raises(SystemExit):
         sel.main()
     assert "need candidates" in capsys.readouterr().err
-    # --controllers-from: that folder's controllers join, its agents are not candidates
-    both = tmp_path / "both"
-    _write_rows(both, [r for r in rows if r["policy"] != "agent:c"])
+
+
+def test_select_checkpoint_controllers_from_joins_only_that_folders_controllers(
+    tmp_path, monkeypatch
+) -> None:
+    """``--controllers-from``: the folder's controller rows join, its agents do not become
+    candidates (it holds agent:c, which would be chosen if it were one)."""
+    sel = _select_script(monkeypatch)
+    rows = _rows_for_selection()
+    every = tmp_path / "every"
+    _write_rows(every, rows)
     only_ab = tmp_path / "only_ab"
     _write_rows(only_ab, [r for r in rows if r["policy"] in ("agent:a", "agent:b")])
-    argv = [
-        "select_checkpoint.py",
-        str(only_ab),
-        "--controllers-from",
-        str(both),
-        "--json",
-        str(out),
-    ]
+    out = tmp_path / "selection.json"
+    argv = ["x", str(only_ab), "--controllers-from", str(every), "--json", str(out)]
     monkeypatch.setattr("sys.argv", argv)
     sel.main()
     got = json.loads(out.read_text())
